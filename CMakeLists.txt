@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(radreg VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(RADREG_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(RADREG_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(RADREG_LIB_ONLY "Build only lib/ and its unit tests (no DDS, daemon or tools)" OFF)
+option(RADREG_WERROR "Treat warnings in radreg's own code as errors" OFF)
+
+# Warnings for radreg's own targets only (generated DDS code gets its own, milder set).
+add_library(radreg_warnings INTERFACE)
+target_compile_options(radreg_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+if(RADREG_WERROR)
+  target_compile_options(radreg_warnings INTERFACE -Werror)
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+pkg_check_modules(GEO REQUIRED IMPORTED_TARGET geographiclib)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
+if(NOT RADREG_LIB_ONLY)
+  find_package(fastcdr REQUIRED)
+  find_package(fastrtps 2.9 REQUIRED)
+  pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
+endif()
+
+include(GNUInstallDirs)
+
+add_subdirectory(lib)
+if(NOT RADREG_LIB_ONLY)
+  add_subdirectory(idl)
+  add_subdirectory(tools)
+  add_subdirectory(daemon)
+endif()
+
+if(RADREG_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,1 @@
+radreg_area(types Eigen3::Eigen)

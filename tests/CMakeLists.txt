@@ -1,0 +1,30 @@
+include(GoogleTest)
+
+# Fixtures bundled in the tree (tests/data) and, when present, ../shared next to the checkout.
+set(RADREG_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+get_filename_component(RADREG_SHARED ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
+
+# radreg_unit_test(<area> <libs...>): every *.cpp in tests/unit/<area>/ becomes one test
+# executable test_<area>, linked with GoogleTest and the given libraries.
+function(radreg_unit_test area)
+  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+  add_executable(test_${area} ${_src})
+  target_link_libraries(test_${area} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main radreg_warnings)
+  target_compile_definitions(test_${area} PRIVATE
+    RADREG_TEST_DATA="${RADREG_TEST_DATA}" RADREG_SHARED="${RADREG_SHARED}")
+  gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+file(GLOB _areas LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)
+foreach(dir ${_areas})
+  if(EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+if(NOT RADREG_LIB_ONLY AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
+  add_subdirectory(integration)
+endif()
+if(RADREG_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
