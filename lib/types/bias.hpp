@@ -1,10 +1,10 @@
 // The radar's systematic error ("bias") in the two models radreg estimates, and how a bias is
-// applied to a measurement. This is the contract between registration (which estimates a bias),
+// applied to a measurement (geo/correction.hpp). This is the contract between registration (which estimates a bias),
 // tracking (which filters corrected measurements) and the daemon (which publishes them).
 //
 // Formulation of the paper's bias term b (method.md §2.2, open point): the paper adds b to the
 // state transition; radreg applies the inverse bias to each measurement before the filter update
-// (`correct`). For a rigid bias this is the same correction, keeps the filter linear in its state,
+// (`correct` in geo/correction.hpp). For a rigid bias this is the same correction, keeps the filter linear in its state,
 // and lets one filter serve every bias model.
 #pragma once
 
@@ -41,14 +41,5 @@ struct Bias {
   RigidBias rigid;
   PolarBias polar;
 };
-
-/// A measurement with the bias removed: the corrected polar measurement and the corrected time.
-struct Corrected {
-  Time time = 0.0;
-  Polar polar;
-};
-
-/// Removes `bias` from a measurement taken at (reported) time `time`.
-Corrected correct(const Bias& bias, Time time, const Polar& measured);
 
 }  // namespace radreg

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 using namespace radreg;
@@ -90,4 +91,29 @@ TEST(Frames, EnuOfSiteAndAxes) {
   EXPECT_LT((f.geodetic_to_enu(ecef_to_geodetic(f.enu_to_ecef(e))) - e).norm(), 1e-6);
   const Mat3 r = f.enu_to_ecef_rotation();
   EXPECT_LT((r.transpose() * r - Mat3::Identity()).norm(), 1e-12);
+}
+
+#include "geo/correction.hpp"
+
+TEST(Correction, CorrectUndoesDistortForBothModels) {
+  Bias rigid;
+  rigid.model = BiasModel::kRigid;
+  rigid.rigid.rotation = Eigen::AngleAxisd(0.3 * M_PI / 180, Vec3(0.2, 0.5, 1).normalized()).toRotationMatrix();
+  rigid.rigid.translation_m = Vec3(200, 200, 400);
+  Bias polar;
+  polar.model = BiasModel::kPolar;
+  polar.polar = {45.0, 1.0003, 0.16, 0.21, 0.5};
+  const Polar truth{95000.0, 359.95, 2.0};
+  for (const Bias& b : {rigid, polar}) {
+    const Corrected d = distort(b, 1000.0, truth);
+    const Corrected c = correct(b, d.time, d.polar);
+    EXPECT_NEAR(c.time, 1000.0, 1e-9);
+    EXPECT_NEAR(c.polar.range_m, truth.range_m, 1e-6);
+    EXPECT_NEAR(wrap_180(c.polar.azimuth_deg - truth.azimuth_deg), 0.0, 1e-9);
+    EXPECT_NEAR(c.polar.elevation_deg, truth.elevation_deg, 1e-9);
+  }
+  // the polar model really moves the measurement by its offsets
+  const Corrected d = distort(polar, 0.0, truth);
+  EXPECT_NEAR(d.polar.range_m, 1.0003 * 95000 + 45, 1e-6);
+  EXPECT_NEAR(d.polar.azimuth_deg, 0.11, 1e-9);  // wrapped across north
 }
