@@ -35,9 +35,9 @@ endif()
 include(GNUInstallDirs)
 
 add_subdirectory(lib)
+add_subdirectory(tools)  # tools/common is built even with RADREG_LIB_ONLY (no DDS in it)
 if(NOT RADREG_LIB_ONLY)
   add_subdirectory(idl)
-  add_subdirectory(tools)
   add_subdirectory(daemon)
 endif()
 

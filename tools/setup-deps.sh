@@ -8,6 +8,7 @@ PKGS=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libeigen3-dev libgeographiclib-dev nlohmann-json3-dev libsystemd-dev
   libgtest-dev libgmock-dev libbenchmark-dev libnanoflann-dev zlib1g-dev
+  tshark clang libclang-rt-14-dev
 )
 
 missing=()

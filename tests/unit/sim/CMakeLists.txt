@@ -1,0 +1,1 @@
+radreg_unit_test(sim radreg_sim radreg_tools_common)

@@ -1,0 +1,123 @@
+#include "common/json_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace radreg {
+
+nlohmann::json read_json_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open file");
+  try {
+    return nlohmann::json::parse(in, nullptr, true, /*ignore_comments=*/false);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw ConfigError(path + ": not valid JSON: " + e.what());
+  }
+}
+
+JsonObject::JsonObject(const nlohmann::json& j, std::string file, std::string path)
+    : j_(j), file_(std::move(file)), path_(std::move(path)) {
+  if (!j_.is_object()) throw ConfigError(file_ + ": " + (path_.empty() ? "document" : path_) + ": expected an object");
+}
+
+std::string JsonObject::key_path(std::string_view key) const {
+  return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+}
+
+void JsonObject::fail(std::string_view key, const std::string& what) const {
+  throw ConfigError(file_ + ": key '" + key_path(key) + "': " + what);
+}
+
+bool JsonObject::has(std::string_view key) const { return j_.contains(std::string(key)); }
+
+const nlohmann::json& JsonObject::at(std::string_view key) {
+  const std::string k(key);
+  if (!j_.contains(k)) fail(key, "required key is missing");
+  seen_.push_back(k);
+  return j_.at(k);
+}
+
+double JsonObject::number(std::string_view key, double lo, double hi) {
+  const auto& v = at(key);
+  if (!v.is_number()) fail(key, "expected a number");
+  const double d = v.get<double>();
+  if (!std::isfinite(d) || d < lo || d > hi) {
+    std::ostringstream os;
+    os << "value " << d << " out of range [" << lo << ", " << hi << "]";
+    fail(key, os.str());
+  }
+  return d;
+}
+
+double JsonObject::number_or(std::string_view key, double def, double lo, double hi) {
+  return has(key) ? number(key, lo, hi) : def;
+}
+
+long long JsonObject::integer(std::string_view key, long long lo, long long hi) {
+  const auto& v = at(key);
+  if (!v.is_number_integer()) fail(key, "expected an integer");
+  const long long d = v.get<long long>();
+  if (d < lo || d > hi) fail(key, "value " + std::to_string(d) + " out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return d;
+}
+
+long long JsonObject::integer_or(std::string_view key, long long def, long long lo, long long hi) {
+  return has(key) ? integer(key, lo, hi) : def;
+}
+
+bool JsonObject::boolean_or(std::string_view key, bool def) {
+  if (!has(key)) return def;
+  const auto& v = at(key);
+  if (!v.is_boolean()) fail(key, "expected true or false");
+  return v.get<bool>();
+}
+
+std::string JsonObject::string(std::string_view key) {
+  const auto& v = at(key);
+  if (!v.is_string()) fail(key, "expected a string");
+  return v.get<std::string>();
+}
+
+std::string JsonObject::string_or(std::string_view key, std::string def) {
+  return has(key) ? string(key) : def;
+}
+
+JsonObject JsonObject::object(std::string_view key) {
+  const auto& v = at(key);
+  if (!v.is_object()) fail(key, "expected an object");
+  return JsonObject(v, file_, key_path(key));
+}
+
+void JsonObject::each(std::string_view key, const std::function<void(JsonObject&)>& fn, bool required) {
+  if (!required && !has(key)) return;
+  const auto& v = at(key);
+  if (!v.is_array()) fail(key, "expected an array");
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::string p = key_path(key) + "[" + std::to_string(i) + "]";
+    if (!v[i].is_object()) throw ConfigError(file_ + ": key '" + p + "': expected an object");
+    JsonObject o(v[i], file_, p);
+    fn(o);
+    o.finish();
+  }
+}
+
+void JsonObject::numbers(std::string_view key, double* out, std::size_t n, double lo, double hi) {
+  const auto& v = at(key);
+  if (!v.is_array() || v.size() != n) fail(key, "expected an array of " + std::to_string(n) + " numbers");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!v[i].is_number()) fail(key, "element " + std::to_string(i) + " is not a number");
+    out[i] = v[i].get<double>();
+    if (!std::isfinite(out[i]) || out[i] < lo || out[i] > hi)
+      fail(key, "element " + std::to_string(i) + " out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+}
+
+void JsonObject::finish() const {
+  for (auto it = j_.begin(); it != j_.end(); ++it)
+    if (std::find(seen_.begin(), seen_.end(), it.key()) == seen_.end())
+      throw ConfigError(file_ + ": key '" + key_path(it.key()) + "': unknown key");
+}
+
+}  // namespace radreg
