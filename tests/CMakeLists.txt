@@ -8,6 +8,9 @@ get_filename_component(RADREG_SHARED ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
 # executable test_<area>, linked with GoogleTest and the given libraries.
 function(radreg_unit_test area)
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+  if(NOT _src)
+    return()  # an area whose tests are not written yet
+  endif()
   add_executable(test_${area} ${_src})
   target_link_libraries(test_${area} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main radreg_warnings)
   target_compile_definitions(test_${area} PRIVATE
