@@ -10,6 +10,10 @@
 
 #include <Eigen/Core>
 
+#include <array>
+#include <cstdint>
+#include <string>
+
 #include "types/samples.hpp"
 
 namespace radreg {
@@ -40,6 +44,27 @@ struct Bias {
   BiasModel model = BiasModel::kNone;
   RigidBias rigid;
   PolarBias polar;
+};
+
+/// A published bias estimate of one sensor (the BiasEstimate topic's value type).
+struct BiasEstimate {
+  SensorId sensor = 0;
+  std::uint32_t version = 0;          ///< increases with every accepted estimate (0 = none yet)
+  Time computed = 0.0;                ///< data time at which it was computed
+  Time valid_from = 0.0;              ///< data window used
+  Time valid_to = 0.0;
+  std::string method;                 ///< estimator name
+  Bias bias;                          ///< the model applied, with both models' parameters
+  /// covariance of the rigid fit, [rotation vector (rad), translation (m)]
+  Eigen::Matrix<double, 6, 6> rigid_cov = Eigen::Matrix<double, 6, 6>::Zero();
+  /// polar parameters in the order range offset m, gain, azimuth deg, elevation deg, time s
+  std::array<double, 5> polar_sigma{};
+  std::array<double, 5> polar_sqrt_crlb{};
+  std::array<bool, 5> polar_held{};
+  std::uint32_t tracks_used = 0;
+  std::uint32_t points_used = 0;
+  double residual_before_m = 0.0;     ///< RMS 3-D radar - ADS-B distance before correction
+  double residual_after_m = 0.0;      ///< after correction
 };
 
 }  // namespace radreg

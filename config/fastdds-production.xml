@@ -1,0 +1,34 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<!-- Production Fast DDS profile for radregd next to a radar feed: shared memory for processes on
+     the same host (the ASTERIX bridge, monitors), and UDPv4 restricted to the operations LAN
+     interface. EDIT the whitelisted address to the host's operations interface before use; leave
+     127.0.0.1 in to keep local tools working. Discovery is plain multicast SPDP on that
+     interface; for a routed network, replace it with a discovery server. -->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>radreg_shm</transport_id>
+        <type>SHM</type>
+      </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>radreg_udp_ops</transport_id>
+        <type>UDPv4</type>
+        <interfaceWhiteList>
+          <address>127.0.0.1</address>
+          <!-- <address>10.0.0.10</address>  the operations LAN interface of this host -->
+        </interfaceWhiteList>
+        <maxInitialPeersRange>32</maxInitialPeersRange>
+      </transport_descriptor>
+    </transport_descriptors>
+    <participant profile_name="radreg_production" is_default_profile="true">
+      <rtps>
+        <userTransports>
+          <transport_id>radreg_shm</transport_id>
+          <transport_id>radreg_udp_ops</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+      </rtps>
+    </participant>
+  </profiles>
+</dds>

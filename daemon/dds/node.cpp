@@ -1,0 +1,114 @@
+#include "dds/node.hpp"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastrtps/types/TypesBase.h>
+
+#include <thread>
+
+namespace radreg::dds {
+
+using eprosima::fastrtps::types::ReturnCode_t;
+
+Node::Node(const NodeOptions& opt) {
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  if (!opt.profiles_file.empty()) {
+    if (factory->load_XML_profiles_file(opt.profiles_file) != ReturnCode_t::RETCODE_OK)
+      throw DdsError("cannot load Fast DDS profiles from '" + opt.profiles_file + "'");
+  }
+  if (opt.domain_id < 0 || opt.domain_id > 232) throw DdsError("domain id must be in 0..232");
+  fdds::DomainParticipantQos pqos;
+  if (!opt.participant_profile.empty()) {
+    if (factory->get_participant_qos_from_profile(opt.participant_profile, pqos) != ReturnCode_t::RETCODE_OK)
+      throw DdsError("no participant profile '" + opt.participant_profile + "' in '" + opt.profiles_file + "'");
+  } else {
+    factory->get_default_participant_qos(pqos);
+  }
+  pqos.name(opt.name);
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(opt.domain_id), pqos);
+  if (!participant_) throw DdsError("cannot create a DDS participant on domain " + std::to_string(opt.domain_id));
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (!publisher_ || !subscriber_) throw DdsError("cannot create publisher/subscriber");
+}
+
+Node::~Node() {
+  if (participant_) {
+    participant_->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+}
+
+fdds::Topic* Node::topic(const std::string& name, fdds::TypeSupport type) {
+  if (auto* d = participant_->lookup_topicdescription(name)) return dynamic_cast<fdds::Topic*>(d);
+  if (participant_->find_type(type.get_type_name()).empty()) {
+    if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK)
+      throw DdsError("cannot register type " + type.get_type_name());
+  }
+  auto* t = participant_->create_topic(name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  if (!t) throw DdsError("cannot create topic " + name);
+  return t;
+}
+
+namespace {
+template <class Qos>
+void apply(Qos& q, Stream s, int depth) {
+  q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+  q.resource_limits().max_instances = 20000;
+  if (s == Stream::kSamples) {
+    q.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+    q.history().depth = depth;
+    q.resource_limits().max_samples_per_instance = depth;
+    q.resource_limits().max_samples = std::max(depth, 100000);
+  } else {
+    q.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+    q.history().depth = 1;
+    q.resource_limits().max_samples_per_instance = 1;
+    q.resource_limits().max_samples = 20000;
+  }
+  q.resource_limits().allocated_samples = 100;
+}
+}  // namespace
+
+fdds::DataWriter* Node::writer(fdds::Topic* t, Stream s, int depth) {
+  fdds::DataWriterQos q = fdds::DATAWRITER_QOS_DEFAULT;
+  apply(q, s, depth);
+  q.publish_mode().kind = fdds::SYNCHRONOUS_PUBLISH_MODE;
+  auto* w = publisher_->create_datawriter(t, q);
+  if (!w) throw DdsError("cannot create a writer on " + t->get_name());
+  return w;
+}
+
+fdds::DataReader* Node::reader(fdds::Topic* t, Stream s, fdds::DataReaderListener* l, int depth) {
+  fdds::DataReaderQos q = fdds::DATAREADER_QOS_DEFAULT;
+  apply(q, s, depth);
+  auto* r = subscriber_->create_datareader(t, q, l, fdds::StatusMask::data_available());
+  if (!r) throw DdsError("cannot create a reader on " + t->get_name());
+  return r;
+}
+
+bool Node::wait_matched(fdds::DataWriter* w, int n, std::chrono::milliseconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < end) {
+    fdds::PublicationMatchedStatus st;
+    w->get_publication_matched_status(st);
+    if (st.current_count >= n) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
+}
+
+bool Node::wait_matched(fdds::DataReader* r, int n, std::chrono::milliseconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < end) {
+    fdds::SubscriptionMatchedStatus st;
+    r->get_subscription_matched_status(st);
+    if (st.current_count >= n) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
+}
+
+}  // namespace radreg::dds
