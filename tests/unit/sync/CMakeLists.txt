@@ -1,0 +1,1 @@
+radreg_unit_test(sync radreg_sync ZLIB::ZLIB)
