@@ -1,0 +1,1 @@
+radreg_area(asterix radreg_types)

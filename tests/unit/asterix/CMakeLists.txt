@@ -1,0 +1,1 @@
+radreg_unit_test(asterix radreg_asterix)
