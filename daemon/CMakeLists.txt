@@ -1,1 +1,11 @@
 add_subdirectory(dds)
+
+# The daemon's logic without DDS (config, validation, engines): unit-testable.
+add_library(radreg_engine STATIC config.cpp validate.cpp engine.cpp log.cpp)
+target_include_directories(radreg_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(radreg_engine PUBLIC radreg_tracking radreg_geo radreg_types radreg_tools_common
+                      Threads::Threads PRIVATE radreg_warnings)
+
+add_executable(radregd main.cpp service.cpp)
+target_link_libraries(radregd PRIVATE radreg_engine radreg_dds PkgConfig::SYSTEMD radreg_warnings)
+install(TARGETS radregd RUNTIME DESTINATION ${CMAKE_INSTALL_SBINDIR})

@@ -249,6 +249,7 @@ SimOutput simulate(const Scenario& sc, const std::vector<Flight>& all_flights) {
     if (a.report.time != b.report.time) return a.report.time < b.report.time;
     return a.report.icao24 < b.report.icao24;
   });
+  out.paths = std::move(paths);
   return out;
 }
 

@@ -49,13 +49,6 @@ struct SimAdsb {
   std::size_t flight = 0;
 };
 
-struct SimOutput {
-  std::vector<SimFlight> flights;
-  std::vector<SimPlot> plots;  ///< sorted by reported time
-  std::vector<SimAdsb> adsb;   ///< sorted by time
-  Bias true_bias;              ///< the systematic error drawn (kRigid or kPolar)
-};
-
 /// The truth of one flight at any time inside its span (natural cubic spline in radar ENU).
 class TruthPath {
  public:
@@ -71,6 +64,15 @@ class TruthPath {
   std::vector<double> t_;
   std::vector<Vec3> p_, m_;  // knots and second derivatives
 };
+
+struct SimOutput {
+  std::vector<SimFlight> flights;
+  std::vector<TruthPath> paths; ///< truth of flights[i], for scoring at any time
+  std::vector<SimPlot> plots;  ///< sorted by reported time
+  std::vector<SimAdsb> adsb;   ///< sorted by time
+  Bias true_bias;              ///< the systematic error drawn (kRigid or kPolar)
+};
+
 
 /// Runs a scenario on already-parsed trajectories (only points inside the time slice matter).
 SimOutput simulate(const Scenario& scenario, const std::vector<Flight>& flights);

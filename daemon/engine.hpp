@@ -1,0 +1,110 @@
+// One radar's processing, free of DDS and threads so that it can be tested directly:
+//   hot path  : on_plot (filter with the current bias, produce a FilteredTrack), on_adsb;
+//   worker    : recompute_bias (association + estimation on a copy of the sliding window);
+//   the bias  : an immutable snapshot swapped atomically (std::atomic<std::shared_ptr>), so the
+//               hot path never waits for the worker and takes no lock to read it.
+// Thread contract: on_plot is called by one thread at a time (the daemon serialises plots per
+// radar); on_adsb and recompute_bias may run concurrently with it (the window has its own mutex).
+#pragma once
+
+#include <atomic>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <unordered_map>
+
+#include "config.hpp"
+#include "validate.hpp"
+#include "geo/frames.hpp"
+#include "tracking/kalman.hpp"
+#include "types/bias.hpp"
+#include "types/pairs.hpp"
+#include "types/track.hpp"
+
+namespace radreg {
+
+/// What the hot path needs from the worker's last accepted estimate.
+struct BiasSnapshot {
+  BiasEstimate estimate;                         ///< version 0 = no bias yet
+  MeasurementNoise noise;                        ///< noise level estimated from the data
+  std::unordered_map<TrackNumber, Icao24> associations;  ///< radar track -> ADS-B flight
+  std::unordered_map<TrackNumber, double> tmp;   ///< track match share of those associations
+};
+
+struct WorkerResult {
+  bool attempted = false;   ///< enough data to try
+  bool accepted = false;    ///< the new estimate passed the guard and was installed
+  std::string reason;       ///< why not attempted / not accepted
+  BiasEstimate estimate;    ///< the candidate (installed if accepted)
+  std::size_t pairs = 0;
+  double candidate_residual_m = 0.0;
+  double current_residual_m = 0.0;
+};
+
+class RadarEngine {
+ public:
+  RadarEngine(const RadarConfig& radar, const DaemonConfig& cfg);
+
+  SensorId id() const { return radar_.id; }
+  const RadarConfig& radar() const { return radar_; }
+  const RadarFrame& frame() const { return frame_; }
+
+  /// Hot path: filters one validated plot. Returns false (and sets `reject`) when the plot is
+  /// not used (out of order for its track).
+  bool on_plot(const RadarPlot& p, FilteredTrack& out, Reject& reject);
+  /// Adds a validated ADS-B report to the sliding window.
+  void on_adsb(const AdsbReport& a);
+
+  /// Worker: association + estimation + guard on a copy of the window; installs on success.
+  WorkerResult recompute_bias();
+  /// Plots added to the window since the last recompute_bias.
+  std::size_t new_plots() const { return new_plots_.load(std::memory_order_relaxed); }
+
+  std::shared_ptr<const BiasSnapshot> bias() const { return bias_.load(std::memory_order_acquire); }
+  /// Installs a bias (e.g. restored from the state file).
+  void install(std::shared_ptr<const BiasSnapshot> b) { bias_.store(std::move(b), std::memory_order_release); }
+
+  std::size_t track_count() const { return track_count_.load(std::memory_order_relaxed); }
+  /// Newest plot time seen (data clock of this radar), 0 if none.
+  Time latest_time() const { return latest_time_.load(std::memory_order_relaxed); }
+  Time latest_adsb_time() const { return latest_adsb_.load(std::memory_order_relaxed); }
+
+ private:
+  struct Track {
+    CvFilter filter;
+    Time last = 0.0;
+  };
+  struct WindowPlot {
+    RadarPlot plot;
+  };
+  struct WindowAdsb {
+    Time time;
+    Vec3 enu;
+  };
+
+  std::vector<MatchedPair> pair_window(BiasSnapshot& assoc_out, Time& t_from, Time& t_to) const;
+
+  RadarConfig radar_;
+  FilterConfig filter_cfg_;
+  BiasConfig bias_cfg_;
+  RadarFrame frame_;
+
+  // hot-path state (single thread)
+  std::unordered_map<TrackNumber, Track> tracks_;
+  Time last_prune_ = 0.0;
+  std::atomic<std::size_t> track_count_{0};
+  std::atomic<Time> latest_time_{0.0};
+  std::atomic<Time> latest_adsb_{0.0};
+
+  // sliding window (shared with the worker)
+  mutable std::mutex window_mu_;
+  std::deque<RadarPlot> plots_;
+  std::map<Icao24, std::deque<WindowAdsb>> adsb_;
+  std::atomic<std::size_t> new_plots_{0};
+
+  std::atomic<std::shared_ptr<const BiasSnapshot>> bias_;
+  std::uint32_t next_version_ = 1;
+};
+
+}  // namespace radreg

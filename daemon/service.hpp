@@ -1,0 +1,88 @@
+// radregd: the DDS service around the per-radar engines.
+//   DDS listener threads -> validate -> RadarEngine::on_plot -> FilteredTrack written (hot path)
+//   bias worker thread   -> RadarEngine::recompute_bias -> BiasEstimate written
+//   main thread          -> signals, periodic DaemonStatus, sd_notify
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <condition_variable>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "config.hpp"
+#include "dds/node.hpp"
+#include "engine.hpp"
+#include "log.hpp"
+#include "radreg.h"
+#include "validate.hpp"
+
+namespace radreg {
+
+/// Counters of one input topic, by outcome.
+struct TopicCounters {
+  std::atomic<std::uint64_t> received{0};
+  std::atomic<std::uint64_t> accepted{0};
+  std::array<std::atomic<std::uint64_t>, static_cast<std::size_t>(Reject::kCount)> rejected{};
+};
+
+/// Latency samples of one status period (plot received -> FilteredTrack written), microseconds.
+class LatencyRecorder {
+ public:
+  void add(double us);
+  /// p50, p99, max of the samples since the last call; resets.
+  std::array<double, 3> take();
+
+ private:
+  std::mutex mu_;
+  std::vector<double> v_;
+};
+
+class Service {
+ public:
+  explicit Service(DaemonConfig cfg);
+  ~Service();
+  /// Runs until SIGINT/SIGTERM. Returns the process exit code.
+  int run();
+
+  // called from DDS listeners
+  void on_plot(const msg::RadarPlot& m, double received_unix_s, std::chrono::steady_clock::time_point t0);
+  void on_adsb(const msg::AdsbReport& m);
+
+ private:
+  struct Radar {
+    std::unique_ptr<RadarEngine> engine;
+    std::mutex hot_mu;  ///< serialises on_plot per radar (DDS may call from several threads)
+  };
+  TimeWindow time_window() const;
+  void note_time(double t);
+  void worker_loop();
+  void publish_status();
+  void reject(TopicCounters& c, Reject r, const std::string& detail);
+
+  DaemonConfig cfg_;
+  std::map<SensorId, std::unique_ptr<Radar>> radars_;
+  std::unique_ptr<dds::Node> node_;
+  dds::fdds::DataWriter* w_track_ = nullptr;
+  dds::fdds::DataWriter* w_bias_ = nullptr;
+  dds::fdds::DataWriter* w_status_ = nullptr;
+  std::unique_ptr<dds::fdds::DataReaderListener> l_plot_, l_adsb_;
+
+  TopicCounters plots_, adsb_;
+  std::atomic<std::uint64_t> tracks_published_{0}, bias_published_{0}, status_published_{0};
+  std::atomic<std::uint64_t> bias_attempts_{0}, bias_rejected_by_guard_{0};
+  std::atomic<double> data_clock_{0.0};
+  LatencyRecorder latency_;
+  log::RateLimited bad_input_log_{5, std::chrono::seconds(60)};
+
+  std::atomic<bool> stop_{false};
+  std::mutex worker_mu_;
+  std::condition_variable worker_cv_;
+  std::thread worker_;
+  std::chrono::steady_clock::time_point started_;
+};
+
+}  // namespace radreg

@@ -1,0 +1,53 @@
+#include "validate.hpp"
+
+#include <cmath>
+
+namespace radreg {
+
+std::string_view reject_name(Reject r) {
+  switch (r) {
+    case Reject::kNone: return "none";
+    case Reject::kNonFinite: return "non_finite";
+    case Reject::kRange: return "range";
+    case Reject::kAzimuth: return "azimuth";
+    case Reject::kElevation: return "elevation";
+    case Reject::kPosition: return "position";
+    case Reject::kTimeFuture: return "time_future";
+    case Reject::kTimePast: return "time_past";
+    case Reject::kUnknownSensor: return "unknown_sensor";
+    case Reject::kOutOfOrder: return "out_of_order";
+    case Reject::kNoTrackNumber: return "no_track_number";
+    case Reject::kCount: break;
+  }
+  return "?";
+}
+
+namespace {
+Reject check_time(double t, const TimeWindow& w) {
+  if (t > w.reference + w.max_future_s) return Reject::kTimeFuture;
+  if (t < w.reference - w.max_past_s) return Reject::kTimePast;
+  return Reject::kNone;
+}
+}  // namespace
+
+Reject check_plot(const RadarPlot& p, const TimeWindow& w, double max_range_m) {
+  if (!std::isfinite(p.time) || !std::isfinite(p.polar.range_m) || !std::isfinite(p.polar.azimuth_deg) ||
+      !std::isfinite(p.polar.elevation_deg) || (p.has_mode_c && !std::isfinite(p.mode_c_height_m)))
+    return Reject::kNonFinite;
+  if (p.polar.range_m <= 0.0 || p.polar.range_m > max_range_m) return Reject::kRange;
+  if (p.polar.azimuth_deg < 0.0 || p.polar.azimuth_deg >= 360.0) return Reject::kAzimuth;
+  if (p.polar.elevation_deg < -90.0 || p.polar.elevation_deg > 90.0) return Reject::kElevation;
+  return check_time(p.time, w);
+}
+
+Reject check_adsb(const AdsbReport& a, const TimeWindow& w) {
+  if (!std::isfinite(a.time) || !std::isfinite(a.position.lat_deg) || !std::isfinite(a.position.lon_deg) ||
+      !std::isfinite(a.position.height_m))
+    return Reject::kNonFinite;
+  if (std::abs(a.position.lat_deg) > 90.0 || std::abs(a.position.lon_deg) > 180.0 ||
+      a.position.height_m < -1000.0 || a.position.height_m > 30000.0)
+    return Reject::kPosition;
+  return check_time(a.time, w);
+}
+
+}  // namespace radreg
