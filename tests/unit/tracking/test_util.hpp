@@ -6,7 +6,9 @@
 #include <Eigen/Core>
 
 #include <cmath>
+#include <numbers>
 #include <random>
+#include <vector>
 
 #include "geo/frames.hpp"
 #include "tracking/kalman.hpp"
@@ -58,6 +60,41 @@ inline State6 turn_step(const State6& x, double dt, double omega) {
   y(3) = c * ve - s * vn;
   y(4) = s * ve + c * vn;
   return y;
+}
+
+/// A flight segment at constant turn rate (degrees per second, > 0 = left / counter-clockwise).
+struct Segment {
+  double duration_s;
+  double turn_rate_dps;
+};
+
+/// Truth states every `period` seconds (the first at time 0) along the segments, deterministic.
+inline std::vector<State6> fly(const State6& start, const std::vector<Segment>& segments,
+                               double period) {
+  std::vector<State6> out{start};
+  State6 x = start;
+  for (const Segment& s : segments) {
+    const int steps = static_cast<int>(std::lround(s.duration_s / period));
+    for (int k = 0; k < steps; ++k) {
+      x = turn_step(x, period, s.turn_rate_dps * std::numbers::pi / 180.0);
+      out.push_back(x);
+    }
+  }
+  return out;
+}
+
+/// Runs filter `f` (CvFilter, ImmFilter, EmaImmFilter: init/update(t, z, noise)/state()) along
+/// `truth` sampled every `period` s; calls `each(k, f, truth[k])` after every step.
+template <class Filter, class Each>
+void run_filter(Filter& f, const std::vector<State6>& truth, double period,
+                const MeasurementNoise& noise, std::mt19937_64& rng, Each each) {
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    const Time t = 1.6e9 + period * static_cast<double>(k);
+    const Polar z = measure(truth[k].head<3>(), noise, rng);
+    if (k == 0) f.init(t, z, noise);
+    else f.update(t, z, noise);
+    each(k, f, truth[k]);
+  }
 }
 
 /// Normalised estimation error squared of an estimate (x̂, P) against the truth.
