@@ -1,0 +1,64 @@
+#include "registration/registration.hpp"
+
+#include <set>
+#include <utility>
+
+namespace radreg {
+
+BiasReport estimate_bias(std::span<const MatchedPair> pairs, const RegistrationConfig& cfg,
+                         const Prior& prior) {
+  BiasReport rep;
+  rep.pairs_used = pairs.size();
+  {
+    std::set<std::pair<TrackNumber, Icao24>> keys;
+    for (const MatchedPair& p : pairs) keys.insert({p.track_number, p.icao24});
+    rep.tracks_used = keys.size();
+  }
+  rep.before = residual_stats(pairs, Bias{});
+  if (pairs.size() < cfg.min_pairs) {
+    rep.after = rep.before;
+    return rep;
+  }
+
+  ModelChoice mc = choose_model(pairs, cfg.choice, cfg.rigid, cfg.polar, prior);
+  rep.chosen = mc.chosen;
+  rep.scores = mc.scores;
+  rep.split_used = mc.split_used;
+  rep.train_pairs = mc.train_pairs;
+  rep.heldout_pairs = mc.heldout_pairs;
+  rep.rigid = std::move(mc.rigid);
+  rep.polar = std::move(mc.polar);
+
+  if (cfg.refit_on_all && rep.chosen == BiasModel::kRigid) {
+    RigidFit all = mc.all_candidates.empty() ? fit_rigid_bias(pairs, cfg.rigid, prior)
+                                             : fit_rigid_bias(pairs, mc.all_candidates, cfg.rigid, prior);
+    if (all.valid) {
+      rep.rigid = std::move(all);
+      rep.rigid_refit = true;
+    }
+  } else if (cfg.refit_on_all && rep.chosen == BiasModel::kPolar) {
+    PolarEstimatorConfig pc = cfg.polar;
+    pc.initial = rep.polar.bias;
+    PolarFit all = estimate_polar_bias(pairs, prior, pc);
+    if (all.valid) {
+      rep.polar = std::move(all);
+      rep.polar_refit = true;
+    }
+  }
+
+  rep.bias.model = rep.chosen;
+  if (rep.chosen == BiasModel::kRigid) {
+    rep.bias.rigid = rep.rigid.bias;
+    rep.covariance = rep.rigid.covariance;
+    rep.crlb = rep.rigid.crlb;
+  } else if (rep.chosen == BiasModel::kPolar) {
+    rep.bias.polar = rep.polar.bias;
+    rep.covariance = rep.polar.covariance;
+    rep.crlb = rep.polar.crlb;
+  }
+  rep.after = residual_stats(pairs, rep.bias);
+  rep.valid = true;
+  return rep;
+}
+
+}  // namespace radreg

@@ -1,0 +1,104 @@
+#include "registration/rigid_fit.hpp"
+
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace radreg {
+
+Mat3 rotation_exp(const Vec3& omega) {
+  const double angle = omega.norm();
+  if (angle < 1e-12) {
+    // First order: I + [ω]× (exact to 1e-24), re-orthonormalisation unnecessary at this size.
+    Mat3 r = Mat3::Identity();
+    r(0, 1) = -omega.z();
+    r(0, 2) = omega.y();
+    r(1, 0) = omega.z();
+    r(1, 2) = -omega.x();
+    r(2, 0) = -omega.y();
+    r(2, 1) = omega.x();
+    return r;
+  }
+  return Eigen::AngleAxisd(angle, omega / angle).toRotationMatrix();
+}
+
+Vec3 rotation_log(const Mat3& r) {
+  const Eigen::AngleAxisd aa(r);
+  return aa.axis() * aa.angle();
+}
+
+double rotation_distance_deg(const Mat3& a, const Mat3& b) {
+  return rotation_log(a.transpose() * b).norm() * 180.0 / std::numbers::pi;
+}
+
+RigidTransform kabsch(std::span<const Vec3> from, std::span<const Vec3> to) {
+  const std::size_t n = std::min(from.size(), to.size());
+  RigidTransform out;
+  if (n == 0) return out;
+  Vec3 cf = Vec3::Zero(), ct = Vec3::Zero();
+  for (std::size_t i = 0; i < n; ++i) {
+    cf += from[i];
+    ct += to[i];
+  }
+  cf /= static_cast<double>(n);
+  ct /= static_cast<double>(n);
+  Mat3 h = Mat3::Zero();  // Σ (from − cf)(to − ct)ᵀ
+  for (std::size_t i = 0; i < n; ++i) h.noalias() += (from[i] - cf) * (to[i] - ct).transpose();
+  const Eigen::JacobiSVD<Mat3> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Mat3 u = svd.matrixU(), v = svd.matrixV();
+  Mat3 d = Mat3::Identity();
+  if ((v * u.transpose()).determinant() < 0.0) d(2, 2) = -1.0;  // exclude reflections
+  out.rotation = v * d * u.transpose();
+  out.translation_m = ct - out.rotation * cf;
+  return out;
+}
+
+RigidTransform refine_rigid(std::span<const Vec3> from, std::span<const Vec3> to,
+                            const RigidTransform& init, double lambda, int steps,
+                            std::span<const double> weights) {
+  const std::size_t n = std::min(from.size(), to.size());
+  RigidTransform cur = init;
+  if (n == 0) return cur;
+  const bool weighted = weights.size() >= n;
+  for (int s = 0; s < steps; ++s) {
+    // Current images q_i = R·from_i + t and their weighted centroid c.
+    double wsum = 0.0;
+    Vec3 c = Vec3::Zero();
+    for (std::size_t i = 0; i < n; ++i) {
+      const double w = weighted ? weights[i] : 1.0;
+      c += w * cur.apply(from[i]);
+      wsum += w;
+    }
+    if (wsum <= 0.0) return cur;
+    c /= wsum;
+    // Model: to ≈ exp(δω)(q − c) + c + δt'. Linearised, with d = q − c and e = to − q:
+    //   e ≈ δω × d + δt'. Normal equations are block-diagonal because Σ w d = 0:
+    //   (Σ w (|d|² I − d dᵀ) + λ I) δω = Σ w d × e − λ ω₀,   δt' = Σ w e / Σ w.
+    Mat3 h = Mat3::Zero();
+    Vec3 g = Vec3::Zero(), esum = Vec3::Zero();
+    for (std::size_t i = 0; i < n; ++i) {
+      const double w = weighted ? weights[i] : 1.0;
+      const Vec3 q = cur.apply(from[i]);
+      const Vec3 d = q - c, e = to[i] - q;
+      h.noalias() += w * (d.squaredNorm() * Mat3::Identity() - d * d.transpose());
+      g += w * d.cross(e);
+      esum += w * e;
+    }
+    const Vec3 omega0 = rotation_log(cur.rotation);
+    h.diagonal().array() += lambda;
+    g -= lambda * omega0;
+    // Tiny diagonal loading keeps a rank-deficient (collinear, λ = 0) problem solvable: the
+    // unobservable rotation then stays where it is.
+    h.diagonal().array() += 1e-12 * (h.trace() + 1.0);
+    const Vec3 domega = h.ldlt().solve(g);
+    const Vec3 dt = esum / wsum;
+    const Mat3 dr = rotation_exp(domega);
+    cur.rotation = dr * cur.rotation;
+    cur.translation_m = dr * (cur.translation_m - c) + c + dt;
+  }
+  return cur;
+}
+
+}  // namespace radreg
