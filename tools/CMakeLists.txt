@@ -1,4 +1,11 @@
 add_subdirectory(common)
 if(NOT RADREG_LIB_ONLY)
-  # DDS tools
+  function(radreg_tool name dir)
+    add_executable(${name} ${dir}/main.cpp)
+    target_link_libraries(${name} PRIVATE ${ARGN} radreg_warnings)
+    install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endfunction()
+  radreg_tool(radreg-sim sim radreg_tools_common radreg_dds)
+  radreg_tool(radreg-record record radreg_tools_common radreg_dds)
+  radreg_tool(radreg-eval eval radreg_tools_common radreg_engine radreg_eval)
 endif()

@@ -1,0 +1,1 @@
+radreg_area(eval radreg_sim radreg_geo radreg_types Eigen3::Eigen)
