@@ -53,10 +53,15 @@ void AdsbHistory::add(const AdsbPoint& p) {
   }
 }
 
-std::optional<SplineState> AdsbHistory::sync(Icao24 icao24, Time t) const {
+std::optional<SplineState> AdsbHistory::sync(Icao24 icao24, Time t, Time max_knot_time) const {
   auto it = flights_.find(icao24);
   if (it == flights_.end()) return std::nullopt;
-  const auto pts = it->second.live();
+  auto pts = it->second.live();
+  if (max_knot_time < std::numeric_limits<double>::infinity()) {
+    const auto end = std::upper_bound(pts.begin(), pts.end(), max_knot_time,
+                                      [](Time v, const AdsbPoint& q) { return v < q.time; });
+    pts = pts.first(static_cast<std::size_t>(end - pts.begin()));
+  }
   if (pts.size() < 2 || t < pts.front().time || t > pts.back().time) return std::nullopt;
   const auto pos = std::lower_bound(pts.begin(), pts.end(), t,
                                     [](const AdsbPoint& q, Time v) { return q.time < v; });

@@ -54,8 +54,11 @@ class AdsbHistory {
 
   /// Position and velocity (ENU, m and m/s) of flight `icao24` at time t from the spline of its
   /// knots around t; std::nullopt when the flight is unknown or t is not covered (gap longer than
-  /// spline.max_gap_s, before its first or after its last report).
-  std::optional<SplineState> sync(Icao24 icao24, Time t) const;
+  /// spline.max_gap_s, before its first or after its last report). Only knots with
+  /// time <= max_knot_time are used (default: all), so a caller can make the result independent
+  /// of reports that arrived later than it needs.
+  std::optional<SplineState> sync(Icao24 icao24, Time t,
+                                  Time max_knot_time = std::numeric_limits<double>::infinity()) const;
 
   /// Points of one flight in time order (empty when unknown). Valid until the next add/prune.
   std::span<const AdsbPoint> points(Icao24 icao24) const;

@@ -1,0 +1,1 @@
+radreg_area(association radreg_sync radreg_geo radreg_types Eigen3::Eigen)

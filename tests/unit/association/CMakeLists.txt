@@ -1,0 +1,1 @@
+radreg_unit_test(association radreg_association)
