@@ -1,0 +1,249 @@
+// Encoder: decode(encode(x)) == x for each category (exactly for LSB multiples, within half an
+// LSB otherwise), known byte layouts, re-encoding of the real recordings, and encoder errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "asterix/encoder.hpp"
+#include "random_records.hpp"
+#include "test_util.hpp"
+
+using namespace radreg;
+using namespace radreg::asterix;
+using namespace asterix_test;
+
+namespace {
+
+template <typename Rec>
+std::vector<Rec> decode_all(const std::vector<std::uint8_t>& bytes, std::size_t* errors = nullptr) {
+  const DecodeResult r = decode(bytes);
+  if (errors) *errors = r.errors.size();
+  std::vector<Rec> out;
+  for (const auto& d : r.records) out.push_back(std::get<Rec>(d.value));
+  return out;
+}
+
+template <typename Rec, typename Gen>
+void random_round_trip(Gen gen, int category) {
+  RandomRecords rr(1234 + category);
+  std::size_t total = 0, items = 0;
+  for (int block = 0; block < 200; ++block) {
+    std::vector<Rec> recs;
+    const int n = 1 + block % 17;
+    for (int i = 0; i < n; ++i) recs.push_back(gen(rr));
+    std::vector<std::uint8_t> bytes;
+    auto e = encode_block(std::span<const Rec>(recs), bytes);
+    ASSERT_FALSE(e) << e->to_string();
+    ASSERT_EQ(bytes[0], category);
+    ASSERT_EQ(wire::be16(bytes.data() + 1), bytes.size());
+    std::size_t errors = 0;
+    const auto back = decode_all<Rec>(bytes, &errors);
+    ASSERT_EQ(errors, 0u);
+    ASSERT_EQ(back.size(), recs.size());
+    for (std::size_t i = 0; i < recs.size(); ++i) {
+      EXPECT_TRUE(back[i] == recs[i]) << "block " << block << " record " << i;
+      ++total;
+    }
+    const DecodeResult r = decode(bytes);
+    for (const auto& d : r.records) items += static_cast<std::size_t>(__builtin_popcountll(d.items));
+  }
+  EXPECT_EQ(total, 1774u);     // sum over blocks of 1 + block % 17
+  EXPECT_GT(items, total * 3);  // records are not near-empty (80 % of the items present)
+}
+
+}  // namespace
+
+TEST(RoundTrip, Cat048RandomRecordsExact) {
+  random_round_trip<cat048::Record>([](RandomRecords& r) { return r.cat048(); }, 48);
+}
+TEST(RoundTrip, Cat021RandomRecordsExact) {
+  random_round_trip<cat021::Record>([](RandomRecords& r) { return r.cat021(); }, 21);
+}
+TEST(RoundTrip, Cat034RandomRecordsExact) {
+  random_round_trip<cat034::Record>([](RandomRecords& r) { return r.cat034(); }, 34);
+}
+
+TEST(RoundTrip, Cat048KnownBytes) {
+  cat048::Record r;
+  r.data_source = DataSourceId{25, 201};
+  r.time_of_day_s = 27354.6015625;
+  r.polar = cat048::PolarPosition{197.68359375, 340.13671875};
+  std::vector<std::uint8_t> b;
+  ASSERT_FALSE(encode_block(std::span<const cat048::Record>(&r, 1), b));
+  // FSPEC: FRN 1, 2, 4 -> 1101 0000. Values as in the first record of the Croatia capture.
+  const std::vector<std::uint8_t> want = {0x30, 0x00, 0x0D, 0xD0, 0x19, 0xC9, 0x35,
+                                          0x6D, 0x4D, 0xC5, 0xAF, 0xF1, 0xE0};
+  EXPECT_EQ(b, want);
+}
+
+TEST(RoundTrip, ExtendedItemsUseMinimalExtents) {
+  cat048::Record r;
+  r.descriptor = cat048::TargetReportDescriptor{};
+  r.descriptor->typ = 5;
+  std::vector<std::uint8_t> b;
+  ASSERT_FALSE(encode_record(r, b));
+  EXPECT_EQ(b, (std::vector<std::uint8_t>{0x20, 0xA0}));  // FRN 3; TYP=5, FX=0
+  r.descriptor->pai = 2;  // needs the second extension, so both FX bits set
+  b.clear();
+  ASSERT_FALSE(encode_record(r, b));
+  EXPECT_EQ(b, (std::vector<std::uint8_t>{0x20, 0xA1, 0x01, 0x08}));
+  // A descriptor of all-zero extensions decodes to the same value as the minimal form.
+  const std::vector<std::uint8_t> padded = {0x30, 0x00, 0x07, 0x20, 0xA1, 0x01, 0x00};
+  const auto back = decode_all<cat048::Record>(padded);
+  ASSERT_EQ(back.size(), 1u);
+  cat048::Record minimal;
+  minimal.descriptor = cat048::TargetReportDescriptor{};
+  minimal.descriptor->typ = 5;
+  EXPECT_TRUE(back[0] == minimal);
+}
+
+TEST(RoundTrip, NonLsbValuesWithinHalfLsbAndAnglesWrap) {
+  cat048::Record r;
+  r.time_of_day_s = 45296.123456;
+  r.polar = cat048::PolarPosition{123.456789, 370.123};  // theta wraps to 10.123
+  r.flight_level = cat048::FlightLevel{false, false, -12.34};
+  r.cartesian = cat048::CartesianPosition{-100.001, 200.0049};
+  r.velocity = cat048::PolarVelocity{0.123456, -90.0};  // heading wraps to 270
+  r.height_3d_ft = 33333.0;
+  std::vector<std::uint8_t> b;
+  ASSERT_FALSE(encode_record(r, b));
+  b.insert(b.begin(), {0x30, 0x00, static_cast<std::uint8_t>(b.size() + 3)});
+  const auto back = decode_all<cat048::Record>(b);
+  ASSERT_EQ(back.size(), 1u);
+  const auto& d = back[0];
+  EXPECT_NEAR(*d.time_of_day_s, 45296.123456, 0.5 / 128);
+  EXPECT_NEAR(d.polar->rho_nm, 123.456789, 0.5 / 256);
+  EXPECT_NEAR(d.polar->theta_deg, 10.123, 0.5 * 360 / 65536);
+  EXPECT_NEAR(d.polar->rho_m(), 123.456789 * 1852.0, 0.5 / 256 * 1852.0);
+  EXPECT_NEAR(d.flight_level->fl, -12.34, 0.125);
+  EXPECT_NEAR(d.cartesian->x_nm, -100.001, 0.5 / 128);
+  EXPECT_NEAR(d.cartesian->y_m(), 200.0049 * 1852.0, 0.5 / 128 * 1852.0);
+  EXPECT_NEAR(d.velocity->ground_speed_nm_s, 0.123456, 0.5 / 16384);
+  EXPECT_NEAR(d.velocity->heading_deg, 270.0, 0.5 * 360 / 65536);
+  EXPECT_NEAR(*d.height_3d_ft, 33333.0, 12.5);
+
+  cat021::Record a;
+  a.position = cat021::Position{47.123456789, -122.987654321};
+  a.position_hr = cat021::Position{47.123456789, -122.987654321};
+  a.geometric_height_ft = 35001.0;
+  a.ground_vector = cat021::GroundVector{false, 0.1234, 359.999};  // wraps to 0 at this LSB
+  std::vector<std::uint8_t> ab;
+  ASSERT_FALSE(encode_block(std::span<const cat021::Record>(&a, 1), ab));
+  const auto ad = decode_all<cat021::Record>(ab);
+  ASSERT_EQ(ad.size(), 1u);
+  EXPECT_NEAR(ad[0].position->lat_deg, 47.123456789, 0.5 * 180 / 8388608);
+  EXPECT_NEAR(ad[0].position->lon_deg, -122.987654321, 0.5 * 180 / 8388608);
+  EXPECT_NEAR(ad[0].position_hr->lat_deg, 47.123456789, 0.5 * 180 / 1073741824);
+  EXPECT_NEAR(ad[0].position_hr->lon_deg, -122.987654321, 0.5 * 180 / 1073741824);
+  EXPECT_NEAR(*ad[0].geometric_height_ft, 35001.0, 3.125);
+  EXPECT_DOUBLE_EQ(ad[0].ground_vector->track_angle_deg, 0.0);
+}
+
+TEST(RoundTrip, CallsignCharacters) {
+  cat048::Record r;
+  r.aircraft_id = "ab#1";  // lower case is written upper case; '#' is outside the ICAO set
+  std::vector<std::uint8_t> b;
+  ASSERT_FALSE(encode_block(std::span<const cat048::Record>(&r, 1), b));
+  const auto back = decode_all<cat048::Record>(b);
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(*back[0].aircraft_id, "AB#1");
+  r.aircraft_id = " A B";  // leading and inner spaces are kept, trailing ones dropped
+  b.clear();
+  ASSERT_FALSE(encode_block(std::span<const cat048::Record>(&r, 1), b));
+  EXPECT_EQ(*decode_all<cat048::Record>(b)[0].aircraft_id, " A B");
+}
+
+TEST(RoundTrip, RealRecordingsReencode) {
+  std::size_t n = 0, byte_identical = 0;
+  for (const char* name : {kGps79, kGps6s, kPcap48, kAst21}) {
+    for (const auto& dg : datagrams_of(name)) {
+      const DecodeResult r = decode(dg);
+      ASSERT_TRUE(r.ok());
+      for (const auto& d : r.records) {
+        std::vector<std::uint8_t> enc;
+        std::optional<EncodeError> e;
+        std::visit([&](const auto& rec) { e = encode_record(rec, enc); }, d.value);
+        ASSERT_FALSE(e) << name << ": " << e->to_string();
+        EXPECT_LE(enc.size(), d.length);
+        enc.insert(enc.begin(), {d.category, static_cast<std::uint8_t>((enc.size() + 3) >> 8),
+                                 static_cast<std::uint8_t>(enc.size() + 3)});
+        const DecodeResult back = decode(enc);
+        ASSERT_TRUE(back.ok()) << back.errors[0].to_string();
+        ASSERT_EQ(back.records.size(), 1u);
+        EXPECT_TRUE(back.records[0].value == d.value) << name << " record at " << d.offset;
+        if (std::equal(enc.begin() + 3, enc.end(), dg.begin() + static_cast<long>(d.offset)) &&
+            enc.size() - 3 == d.length)
+          ++byte_identical;
+        ++n;
+      }
+    }
+  }
+  EXPECT_EQ(n, 1830u + 951u + 775u + 162u + 2u);
+  // Records made only of decoded items in minimal form come back byte for byte (the CAT034 ones
+  // of the 79-minute file, for instance, carry I050 which is skipped, so they do not).
+  EXPECT_GT(byte_identical, 0u);
+  std::cout << "[ reencode ] " << n << " records re-encoded, " << byte_identical
+            << " byte-identical to the original\n";
+}
+
+TEST(RoundTrip, EncoderRejectsUnrepresentableValues) {
+  auto fails = [](const cat048::Record& r, const char* item) {
+    std::vector<std::uint8_t> out = {0xAA};
+    const auto e = encode_record(r, out);
+    EXPECT_TRUE(e) << item;
+    if (e) {
+      EXPECT_EQ(e->item, item) << e->to_string();
+    }
+    EXPECT_EQ(out, std::vector<std::uint8_t>{0xAA}) << "nothing appended on error";
+  };
+  cat048::Record r;
+  r.polar = cat048::PolarPosition{256.0, 0.0};
+  fails(r, "I048/040");
+  r = {};
+  r.polar = cat048::PolarPosition{-0.01, 0.0};
+  fails(r, "I048/040");
+  r = {};
+  r.time_of_day_s = std::numeric_limits<double>::quiet_NaN();
+  fails(r, "I048/140");
+  r = {};
+  r.track_number = 4096;
+  fails(r, "I048/161");
+  r = {};
+  r.aircraft_id = "TOOLONG12";
+  fails(r, "I048/240");
+  r = {};
+  r.aircraft_address = 0x1000000;
+  fails(r, "I048/220");
+  r = {};
+  r.mode_3a = cat048::Mode3A{false, false, false, 010000};
+  fails(r, "I048/070");
+  r = {};
+  r.descriptor = cat048::TargetReportDescriptor{};
+  r.descriptor->typ = 8;
+  fails(r, "I048/020");
+  r = {};
+  r.cartesian = cat048::CartesianPosition{256.0, 0.0};
+  fails(r, "I048/042");
+  fails(cat048::Record{}, "CAT048");  // no item at all
+
+  cat021::Record a;
+  a.ground_vector = cat021::GroundVector{false, 2.0, 0.0};
+  std::vector<std::uint8_t> out;
+  auto e = encode_record(a, out);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->item, "I021/160");
+  EXPECT_TRUE(out.empty());
+
+  // A block that would exceed 65535 octets is refused and nothing is appended.
+  std::vector<cat048::Record> many(9000);  // 9000 x 8 + 3 = 72003 octets
+  for (auto& m : many) m.aircraft_id = "ABCDEFGH";  // 2 + 6 octets per record
+  std::vector<std::uint8_t> big = {1, 2, 3};
+  e = encode_block(std::span<const cat048::Record>(many), big);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(big, (std::vector<std::uint8_t>{1, 2, 3}));
+  many.resize(5000);  // 5000 x 8 + 3 = 40003 octets: fine
+  big.clear();
+  EXPECT_FALSE(encode_block(std::span<const cat048::Record>(many), big));
+  EXPECT_EQ(big.size(), 40003u);
+}
