@@ -1,0 +1,273 @@
+// Track initiation and deletion for plots without radar track numbers: M-of-N logic, miss
+// deletion, and a multi-target scenario with clutter on a rotating radar.
+#include "tracking/plot_tracker.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <random>
+#include <set>
+#include <stdexcept>
+#include <vector>
+
+#include "test_util.hpp"
+#include "tracking/deleter.hpp"
+#include "tracking/initiator.hpp"
+
+namespace radreg {
+namespace {
+
+const MeasurementNoise kNoise{40.0, 0.1, 0.15};
+constexpr double kScan = 4.0;
+
+HitHistory history(std::initializer_list<bool> seq) {
+  HitHistory h;
+  for (bool b : seq) h.record(b);
+  return h;
+}
+
+TEST(MofNInitiator, TwoOfThree) {
+  const MofNInitiator ini({2, 3});
+  EXPECT_FALSE(ini.confirms(history({true})));
+  EXPECT_FALSE(ini.fails(history({true})));
+  EXPECT_TRUE(ini.confirms(history({true, true})));
+  EXPECT_FALSE(ini.fails(history({true, false})));
+  EXPECT_TRUE(ini.confirms(history({true, false, true})));
+  EXPECT_TRUE(ini.fails(history({true, false, false})));
+  EXPECT_THROW(MofNInitiator({4, 3}), std::invalid_argument);
+  EXPECT_THROW(MofNInitiator({0, 3}), std::invalid_argument);
+}
+
+TEST(MofNInitiator, ThreeOfFiveResolvesWithinFive) {
+  const MofNInitiator ini({3, 5});
+  // Every sequence of 5 opportunities starting with a hit is confirmed or failed by its end, and
+  // never both.
+  for (unsigned code = 0; code < 16; ++code) {
+    HitHistory h;
+    h.record(true);
+    bool confirmed = false, failed = false;
+    for (int k = 0; k < 4 && !confirmed && !failed; ++k) {
+      h.record((code >> k) & 1u);
+      confirmed = ini.confirms(h);
+      failed = ini.fails(h);
+      EXPECT_FALSE(confirmed && failed);
+    }
+    EXPECT_TRUE(confirmed || failed) << code;
+    EXPECT_EQ(confirmed, h.hits >= 3) << code;
+  }
+  EXPECT_EQ(history({true, false, true, true}).hits_in_last(2), 2);
+  EXPECT_EQ(history({true, false, true, true}).hits_in_last(3), 2);
+  EXPECT_EQ(history({true, false, false}).consecutive_misses, 2);
+}
+
+TEST(MissDeleter, ConsecutiveMissesAndCovariance) {
+  const MissDeleter del({3, 0.0});
+  const Cov6 p = Cov6::Identity() * 100.0;
+  EXPECT_FALSE(del.deletes(history({true, false, false}), p));
+  EXPECT_TRUE(del.deletes(history({true, false, false, false}), p));
+  EXPECT_FALSE(del.deletes(history({false, false, true, false}), p));
+  const MissDeleter cov({10, 1000.0});
+  EXPECT_FALSE(cov.deletes(history({true}), Cov6::Identity() * 1e5));   // √(3e5) = 548 m
+  EXPECT_TRUE(cov.deletes(history({true}), Cov6::Identity() * 1e6));    // 1732 m
+  EXPECT_THROW(MissDeleter({0, 0.0}), std::invalid_argument);
+}
+
+/// A rotating radar: plots of one scan are sorted by azimuth, each at scan start + az/360·T.
+struct Plot {
+  Time t;
+  Polar z;
+  int target;  // −1 for clutter
+};
+
+struct Target {
+  Vec3 p0, v;         // ENU position at t = 0, velocity
+  double end_s;       // stops being detected after this time
+  Vec3 at(Time t) const { return p0 + v * t; }
+};
+
+std::vector<Target> targets() {
+  return {
+      {{-40e3, 80e3, 8000.0}, {200.0, 0.0, 0.0}, 80.0},
+      {{60e3, 60e3, 10000.0}, {-150.0, -150.0, 0.0}, 80.0},
+      {{30e3, -90e3, 6000.0}, {0.0, 220.0, 5.0}, 80.0},
+      {{-100e3, -20e3, 11000.0}, {180.0, 90.0, 0.0}, 120.0},
+      {{-70e3, 40e3, 4000.0}, {-120.0, 160.0, -5.0}, 120.0},
+      // two aircraft 8 km apart flying in parallel
+      {{90e3, -30e3, 9000.0}, {-230.0, 0.0, 0.0}, 120.0},
+      {{90e3, -38e3, 9000.0}, {-230.0, 0.0, 0.0}, 120.0},
+  };
+}
+
+std::vector<Plot> scan_plots(int scan, const std::vector<Target>& tg, double pd, int clutter,
+                             std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Plot> plots;
+  const Time t0 = kScan * scan;
+  for (int i = 0; i < static_cast<int>(tg.size()); ++i) {
+    // Detection time: when the beam crosses the target's azimuth (one fixed-point step is enough).
+    const double az = enu_to_polar(tg[i].at(t0)).azimuth_deg;
+    const Time t = t0 + kScan * az / 360.0;
+    if (t > tg[i].end_s || u(rng) > pd) continue;
+    plots.push_back({t, test::measure(tg[i].at(t), kNoise, rng), i});
+  }
+  for (int c = 0; c < clutter; ++c) {
+    Polar z{20e3 + 130e3 * u(rng), 360.0 * u(rng), 10.0 * u(rng)};
+    plots.push_back({t0 + kScan * z.azimuth_deg / 360.0, z, -1});
+  }
+  std::sort(plots.begin(), plots.end(), [](const Plot& a, const Plot& b) { return a.t < b.t; });
+  return plots;
+}
+
+struct ScenarioStats {
+  int clutter_plots = 0;
+  int false_tracks = 0;  // confirmed tracks fed mostly by clutter
+  int confirmed_left = 0;
+};
+
+/// 45 scans (180 s) of the targets above, Pd = 0.9, 30 clutter plots per scan uniform in range
+/// 20–150 km, azimuth, elevation 0–10°. Asserts what must hold for any M-of-N setting.
+ScenarioStats run_scenario(const PlotTrackerConfig& cfg, std::uint64_t seed) {
+  const std::vector<Target> tg = targets();
+  std::mt19937_64 rng(seed);
+  PlotTracker tracker(cfg);
+  std::map<int, std::set<TrackNumber>> numbers_of_target;     // confirmed numbers fed by a target
+  std::map<TrackNumber, std::map<int, int>> plots_of_number;  // number → target → plot count
+  std::map<int, std::vector<TrackNumber>> deleted_at_scan;
+  std::map<int, int> last_detected_scan;
+  ScenarioStats st;
+  constexpr int kScans = 45;
+  for (int scan = 0; scan < kScans; ++scan) {
+    for (const Plot& p : scan_plots(scan, tg, 0.9, 30, rng)) {
+      const PlotResult r = tracker.process(p.t, p.z, kNoise);
+      if (p.target < 0) ++st.clutter_plots;
+      else last_detected_scan[p.target] = scan;
+      if (r.number != 0) {
+        EXPECT_GE(r.number, cfg.first_track_number);
+        ++plots_of_number[r.number][p.target];
+        if (p.target >= 0) numbers_of_target[p.target].insert(r.number);
+      }
+    }
+    tracker.advance(kScan * (scan + 1));
+    deleted_at_scan[scan] = tracker.take_deleted();
+    // From the 5th scan on, every live target has exactly one confirmed track at its position.
+    if (scan >= 4) {
+      const Time t = kScan * (scan + 1);
+      for (int i = 0; i < static_cast<int>(tg.size()); ++i) {
+        if (t > tg[i].end_s) continue;
+        int near = 0;
+        for (const ManagedTrack& tr : tracker.tracks()) {
+          if (tr.status != TrackStatus::kConfirmed) continue;
+          CvFilter f = tr.filter;
+          f.predict(t);
+          if ((f.position() - tg[i].at(t)).norm() < 1500.0) ++near;
+        }
+        EXPECT_EQ(near, 1) << "target " << i << " scan " << scan;
+      }
+    }
+  }
+  // Each target fed exactly one confirmed track (no breaks, no swaps in the parallel pair), and
+  // clutter leaked into it at most twice.
+  for (int i = 0; i < static_cast<int>(tg.size()); ++i) {
+    EXPECT_EQ(numbers_of_target[i].size(), 1u) << "target " << i;
+    if (numbers_of_target[i].empty()) continue;
+    EXPECT_LE(plots_of_number[*numbers_of_target[i].begin()][-1], 2) << "target " << i;
+  }
+  for (const auto& [number, by_target] : plots_of_number) {
+    int clutter = 0, total = 0;
+    for (const auto& [target, count] : by_target) {
+      total += count;
+      if (target < 0) clutter += count;
+    }
+    if (2 * clutter > total) ++st.false_tracks;
+  }
+  // Deletion: targets 0–2 stop at 80 s, 3–6 at 120 s; their tracks go when the 3rd missed scan
+  // after their last detection is counted (deadline = last hit + 1.5 periods, then one period per
+  // miss): not before, not later.
+  auto deleted_scan = [&](TrackNumber n) {
+    for (const auto& [scan, nums] : deleted_at_scan)
+      if (std::find(nums.begin(), nums.end(), n) != nums.end()) return scan;
+    return -1;
+  };
+  for (int i = 0; i < static_cast<int>(tg.size()); ++i) {
+    if (numbers_of_target[i].empty()) continue;
+    const TrackNumber n = *numbers_of_target[i].begin();
+    const int last_scan = last_detected_scan[i];
+    EXPECT_GE(last_scan, static_cast<int>(tg[i].end_s / kScan) - 3);
+    const int s = deleted_scan(n);
+    EXPECT_GE(s, last_scan + 3) << "target " << i;
+    EXPECT_LE(s, last_scan + 4) << "target " << i;
+    EXPECT_EQ(tracker.find(n), nullptr);
+  }
+  // Tentative tracks resolve within N scans: their count stays bounded by the clutter rate.
+  EXPECT_LT(tracker.tentative_count(), cfg.confirm.n * 30 + 10);
+  st.confirmed_left = tracker.confirmed_count();
+  return st;
+}
+
+TEST(PlotTracker, TwoOfThreeConfirmsTargetsRarelyClutterDeletesAfterMisses) {
+  const ScenarioStats st = run_scenario(PlotTrackerConfig{}, 2024);
+  EXPECT_GT(st.clutter_plots, 1300);
+  // A clutter plot starts a tentative track that a second clutter plot must hit within 2 scans,
+  // inside a gate of ~10 km³ (for a second plot: 4σ of 100 m/s over a scan): about 0.4 % of the
+  // clutter plots here, densest at short range. Bound: 1 %.
+  EXPECT_LE(st.false_tracks, st.clutter_plots / 100);
+  EXPECT_LE(st.confirmed_left, 2);  // only false tracks not yet deleted can remain
+  RecordProperty("false_tracks", st.false_tracks);
+}
+
+TEST(PlotTracker, ThreeOfFourAlmostNeverConfirmsClutter) {
+  PlotTrackerConfig cfg;
+  cfg.confirm = {3, 4};
+  cfg.first_track_number = 1000;
+  const ScenarioStats st = run_scenario(cfg, 77);
+  EXPECT_LE(st.false_tracks, 1);
+  EXPECT_LE(st.confirmed_left, 1);
+  RecordProperty("false_tracks", st.false_tracks);
+}
+
+TEST(PlotTracker, TwoOfThreeAndSplitPlots) {
+  PlotTracker tracker;
+  const Vec3 p0(50e3, 50e3, 7000.0), v(-200.0, 50.0, 0.0);
+  std::mt19937_64 rng(1);
+  // Scan 0: the first plot starts a tentative track; a split plot 50 ms later is a duplicate.
+  PlotResult r = tracker.process(0.0, test::measure(p0, kNoise, rng), kNoise);
+  EXPECT_EQ(r.kind, PlotResult::Kind::kNewTrack);
+  EXPECT_EQ(r.number, 0u);
+  r = tracker.process(0.05, test::measure(p0 + 0.05 * v, kNoise, rng), kNoise);
+  EXPECT_EQ(r.kind, PlotResult::Kind::kDuplicate);
+  // Scan 1 missed; scan 2 confirms (hit, miss, hit).
+  r = tracker.process(8.0, test::measure(p0 + 8.0 * v, kNoise, rng), kNoise);
+  EXPECT_EQ(r.kind, PlotResult::Kind::kTentativeTrack);
+  EXPECT_TRUE(r.confirmed_now);
+  EXPECT_EQ(r.number, 1u);
+  r = tracker.process(12.0, test::measure(p0 + 12.0 * v, kNoise, rng), kNoise);
+  EXPECT_EQ(r.kind, PlotResult::Kind::kConfirmedTrack);
+  EXPECT_EQ(r.number, 1u);
+  EXPECT_GE(r.nis, 0.0);
+  // A lone plot far away: a second tentative track that fails after two misses.
+  r = tracker.process(12.5, Polar{120e3, 200.0, 2.0}, kNoise);
+  EXPECT_EQ(r.kind, PlotResult::Kind::kNewTrack);
+  EXPECT_EQ(tracker.tentative_count(), 1);
+  tracker.advance(12.5 + 4.0 * 1.5 + 0.01);  // first miss
+  EXPECT_EQ(tracker.tentative_count(), 1);
+  tracker.advance(12.5 + 4.0 * 2.5 + 0.01);  // second miss: 2-of-3 impossible
+  EXPECT_EQ(tracker.tentative_count(), 0);
+  // The confirmed track survives two misses, goes with the third.
+  tracker.advance(12.0 + 4.0 * 2.5 + 0.01);
+  EXPECT_EQ(tracker.confirmed_count(), 1);
+  EXPECT_TRUE(tracker.take_deleted().empty());
+  tracker.advance(12.0 + 4.0 * 3.5 + 0.01);
+  EXPECT_EQ(tracker.confirmed_count(), 0);
+  EXPECT_EQ(tracker.take_deleted(), std::vector<TrackNumber>{1u});
+  // The next confirmed track gets the next number.
+  tracker.process(100.0, test::measure(p0, kNoise, rng), kNoise);
+  r = tracker.process(104.0, test::measure(p0 + 4.0 * v, kNoise, rng), kNoise);
+  EXPECT_TRUE(r.confirmed_now);
+  EXPECT_EQ(r.number, 2u);
+}
+
+}  // namespace
+}  // namespace radreg
