@@ -5,6 +5,23 @@
 #include <stdexcept>
 
 namespace radreg {
+namespace {
+// Cheap, exact pre-gate: NIS = νᵀS⁻¹ν ≥ |ν|²/λ_max(S) ≥ |ν|²/trace(S), so a track with
+// |ν|² > gate·trace(S) cannot pass the gate. trace(S) of the CV prediction over dt:
+// trace(P_pp + dt(P_pv + P_vp) + dt² P_vv + Q_pp) + trace(R).
+bool may_gate(const CvFilter& f, Time t, const Vec3& z, double trace_r, double gate) {
+  const double dt = t - f.time();
+  const State6& x = f.state();
+  const Cov6& p = f.covariance();
+  const Vec3 nu = z - (x.head<3>() + dt * x.tail<3>());
+  const CvConfig& c = f.config();
+  const double dt3 = dt * dt * dt / 3.0;
+  const double tr = p.topLeftCorner<3, 3>().trace() + 2.0 * dt * p.topRightCorner<3, 3>().trace() +
+                    dt * dt * p.bottomRightCorner<3, 3>().trace() +
+                    (2.0 * c.q_horizontal + c.q_vertical) * dt3 + trace_r;
+  return nu.squaredNorm() <= gate * tr;
+}
+}  // namespace
 
 PlotTracker::PlotTracker(const PlotTrackerConfig& cfg)
     : cfg_(cfg), initiator_(cfg.confirm), deleter_(cfg.deleter) {
@@ -43,9 +60,12 @@ PlotResult PlotTracker::process(Time t, const Polar& z, const MeasurementNoise& 
   int best_conf = -1, best_tent = -1;
   double nis_conf = std::numeric_limits<double>::infinity(), nis_tent = nis_conf;
   bool gated_recent = false;
+  const ConvertedMeasurement m = convert_measurement(z, noise);
+  const double trace_r = m.R.trace();
   for (int i = 0; i < static_cast<int>(tracks_.size()); ++i) {
     const ManagedTrack& tr = tracks_[i];
     if (t < tr.filter.time()) continue;  // cannot update with an older plot
+    if (!may_gate(tr.filter, t, m.z, trace_r, cfg_.gate_nis)) continue;
     const double nis = tr.filter.nis(t, z, noise);
     if (nis < 0.0 || nis > cfg_.gate_nis) continue;
     if (t - tr.last_hit < open_after) {

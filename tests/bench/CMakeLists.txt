@@ -1,0 +1,6 @@
+find_package(benchmark REQUIRED)
+function(radreg_bench area)
+  add_executable(bench_${area} ${CMAKE_CURRENT_SOURCE_DIR}/${area}_bench.cpp)
+  target_link_libraries(bench_${area} PRIVATE ${ARGN} benchmark::benchmark benchmark::benchmark_main radreg_warnings)
+endfunction()
+radreg_bench(tracking radreg_tracking)
