@@ -287,6 +287,7 @@ RecordingAssociation associate_recording(const RadarFrame& frame, const Associat
   keep(a.add_scan({}));
   keep(a.flush());
   out.final_states = a.states();
+  out.stats = a.stats();
   return out;
 }
 

@@ -190,6 +190,7 @@ struct RecordingAssociation {
   std::vector<AssociationEvent> events;
   std::vector<MatchedPair> pairs;
   std::vector<TrackAssociationState> final_states;
+  AssociatorStats stats;
 };
 
 /// Runs an Associator over a recording: plots and reports in any order are merged by time and
