@@ -19,6 +19,8 @@
 #include <map>
 #include <set>
 
+#include "asterix/encoder.hpp"
+#include "random_records.hpp"
 #include "test_util.hpp"
 
 using namespace radreg;
@@ -435,39 +437,45 @@ void report(const std::string& label, const Stats& st) {
   std::cout << "\n[ tshark   ]  " << detail << "\n";
 }
 
-/// .gps / .ast: wrap each block into a UDP datagram to port 8600 and validate.
-void validate_blocks(const std::string& name, std::size_t min_records) {
-  std::string err;
-  const auto blocks = datagrams_of(name, &err);
-  ASSERT_EQ(err, "");
+/// Wrap each buffer into a UDP datagram to port 8600, write a temporary pcap and validate.
+void validate_datagrams(const std::string& label, const std::vector<std::vector<std::uint8_t>>& payloads,
+                        std::size_t min_records) {
   std::vector<UdpDatagram> dgs;
-  for (std::size_t i = 0; i < blocks.size(); ++i) {
+  for (std::size_t i = 0; i < payloads.size(); ++i) {
     UdpDatagram d;
     d.time = 1.0 * static_cast<double>(i);
     d.src_ip = 0x0A000001;
     d.dst_ip = 0x0A000002;
     d.src_port = 8600;
     d.dst_port = 8600;
-    d.payload = blocks[i];
+    d.payload = payloads[i];
     dgs.push_back(d);
   }
   std::vector<std::uint8_t> pcap;
   ASSERT_FALSE(write_pcap(dgs, pcap));
-  const std::string path = temp_path(name);
+  const std::string path = temp_path(label);
   {
     std::ofstream f(path, std::ios::binary);
     f.write(reinterpret_cast<const char*>(pcap.data()), static_cast<std::streamsize>(pcap.size()));
   }
   std::vector<std::pair<std::vector<std::uint8_t>, std::size_t>> frames;
-  for (const auto& b : blocks) frames.emplace_back(b, 42);
+  for (const auto& b : payloads) frames.emplace_back(b, 42);
   Stats st;
-  validate(name, path, "8600", frames, st);
+  validate(label, path, "8600", frames, st);
   std::filesystem::remove(path);
-  report(name, st);
+  report(label, st);
   EXPECT_EQ(st.mismatches, 0u);
   EXPECT_EQ(st.records_matched, st.records);
   EXPECT_EQ(st.tshark_records, st.records);
   EXPECT_GE(st.records, min_records);
+}
+
+/// .gps / .ast: one datagram per data block.
+void validate_blocks(const std::string& name, std::size_t min_records) {
+  std::string err;
+  const auto blocks = datagrams_of(name, &err);
+  ASSERT_EQ(err, "");
+  validate_datagrams(name, blocks, min_records);
 }
 
 void validate_pcap(const std::string& name, std::size_t min_records) {
@@ -540,4 +548,178 @@ TEST(Tshark, CroatiaCat062PcapHasNoSupportedRecord) {
   EXPECT_EQ(blocks62, 100u);
   std::cout << "[ tshark   ] " << kPcap62 << ": tshark CAT062 records " << cat62
             << ", radreg: 100 unsupported CAT062 blocks skipped\n";
+}
+
+namespace {
+
+using Bytes = std::vector<std::uint8_t>;
+
+/// A record from raw items (FRN, octets), FRNs ascending: FSPEC + items.
+Bytes raw_record(const std::vector<std::pair<int, Bytes>>& items) {
+  int top = 0;
+  for (const auto& [f, b] : items) top = std::max(top, f);
+  Bytes out(static_cast<std::size_t>((top + 6) / 7), 0);
+  for (const auto& [f, b] : items)
+    out[static_cast<std::size_t>((f - 1) / 7)] |= static_cast<std::uint8_t>(0x80 >> ((f - 1) % 7));
+  for (std::size_t i = 0; i + 1 < out.size(); ++i) out[i] |= 1;
+  for (const auto& [f, b] : items) out.insert(out.end(), b.begin(), b.end());
+  return out;
+}
+
+Bytes raw_block(int cat, const std::vector<Bytes>& records) {
+  Bytes body;
+  for (const auto& r : records) body.insert(body.end(), r.begin(), r.end());
+  body.insert(body.begin(), 3, 0);
+  body[0] = static_cast<std::uint8_t>(cat);
+  body[1] = static_cast<std::uint8_t>(body.size() >> 8);
+  body[2] = static_cast<std::uint8_t>(body.size());
+  return body;
+}
+
+/// CAT048 record with every item of the UAP, decoded or skipped.
+Bytes cat048_all_items() {
+  return raw_record({
+      {1, {25, 11}},
+      {2, {0x35, 0x6D, 0x4D}},
+      {3, {0xA1, 0x5B, 0x14}},  // TYP 5 + both extensions
+      {4, {0xC5, 0xAF, 0xF1, 0xE0}},
+      {5, {0x82, 0x00}},
+      {6, {0x3F, 0xFC}},  // FL -1 (two's complement)
+      {7, {0xFE, 0x10, 0x05, 0xB0, 0x08, 0xC8, 0xF0, 0x07}},  // all 7 subfields
+      {8, {0x3C, 0x66, 0x0C}},
+      {9, {0x10, 0xC2, 0x36, 0xD4, 0x18, 0x20}},
+      {10, {2, 1, 2, 3, 4, 5, 6, 7, 0x40, 9, 8, 7, 6, 5, 4, 3, 0x50}},
+      {11, {0x0D, 0xEB}},
+      {12, {0xFF, 0x00, 0x12, 0x34}},
+      {13, {0x07, 0xB9, 0x58, 0x2E}},
+      {14, {0x41, 0xF0}},
+      {15, {1, 2, 3, 4}},
+      {16, {0x03, 0x09, 0x22}},  // three warning codes
+      {17, {0x0A, 0xBC}},
+      {18, {0xC1, 0x23, 0x04, 0x56}},
+      {19, {0x3F, 0xF0}},  // negative 3D height
+      {20, {0xC0, 0x81, 0x23, 2, 0, 100, 0, 50, 0x0C, 0x35, 0, 200, 0, 60, 0x0C, 0x36}},
+      {21, {0x20, 0xF5}},
+      {22, {1, 2, 3, 4, 5, 6, 7}},
+      {23, {0x8A}},
+      {24, {0x81, 0x23}},
+      {25, {0x1F}},
+      {26, {0x0F, 0xFF}},
+      {27, {4, 0xAA, 0xBB, 0xCC}},
+      {28, {3, 0x11, 0x22}},
+  });
+}
+
+/// CAT021 record with every item of the UAP (ed. 2.1+), decoded or skipped.
+Bytes cat021_all_items() {
+  return raw_record({
+      {1, {0, 1}},
+      {2, {0x21, 0xEB, 0x7E}},  // both extensions
+      {3, {0x01, 0x23}},
+      {4, {7}},
+      {5, {0x38, 0x41, 0x76}},
+      {6, {0x2B, 0xB7, 0x3E, 0xFA, 0x65, 0xBA}},
+      {7, {0x15, 0xDB, 0x9F, 0x00, 0xFD, 0x32, 0xDD, 0x00}},
+      {8, {0x38, 0x41, 0x77}},
+      {9, {0x01, 0x00}},
+      {10, {0x01, 0xC2}},
+      {11, {0x3C, 0x66, 0x0C}},
+      {12, {0x38, 0x41, 0x78}},
+      {13, {0x3A, 0xDC, 0x1E, 0x22}},
+      {14, {0x38, 0x41, 0x79}},
+      {15, {0x0A, 0x48, 0x5A, 0x0C}},
+      {16, {0xFF, 0x10}},  // negative geometric height
+      {17, {0x47, 0x91, 0x2D, 0x70}},  // all three extensions
+      {18, {0x12}},
+      {19, {0x02, 0x00}},
+      {20, {0xFF, 0x38}},
+      {21, {0x05, 0x28}},
+      {22, {0x40, 0x00}},
+      {23, {0x04}},
+      {24, {0xFF, 0xC0}},  // -64 x 6.25 ft/min
+      {25, {0x80, 0x40}},  // RE set
+      {26, {0x07, 0xB9, 0x58, 0x2E}},
+      {27, {0x00, 0x10}},
+      {28, {0x38, 0x41, 0x80}},
+      {29, {0x10, 0xC2, 0x36, 0xD4, 0x18, 0x20}},
+      {30, {3}},
+      {31, {0xF0, 0, 20, 1, 0x0E, 0xFF, 0xC4, 2}},  // WS WD TMP TRB
+      {32, {0x85, 0xDC}},
+      {33, {0x85, 0xDC}},
+      {34, {0xC0, 0x00, 1, 0x01, 0x0B, 0xB8, 0x2B, 0xB7, 0x3E, 0xFA, 0x65, 0xBA, 0x18, 0, 0x10, 0, 0, 100}},
+      {35, {8}},
+      {36, {0x42}},
+      {37, {0x09, 0x50}},
+      {38, {0xCB}},
+      {39, {1, 0x10, 0xC2, 0x36, 0xD4, 0x18, 0x20, 0x00, 0x20}},
+      {40, {1, 2, 3, 4, 5, 6, 7}},
+      {41, {3}},
+      {42, {0x81, 0x41, 0x01, 0x40, 0x0D, 0x0E, 0x0F}},  // AOS, ISA, SCC
+      {48, {3, 0x01, 0x02}},
+      {49, {2, 0x99}},
+  });
+}
+
+/// CAT034 record with every item of the UAP, decoded or skipped.
+Bytes cat034_all_items() {
+  return raw_record({
+      {1, {20, 4}},
+      {2, {2}},
+      {3, {0x3A, 0xA0, 0xAE}},
+      {4, {0x40}},
+      {5, {0x02, 0x7E}},
+      {6, {0x9C, 0x40, 0x21, 0x40, 0x51, 0x00}},  // COM PSR SSR MDS(2)
+      {7, {0x9C, 0x40, 0x21, 0x40, 0x50}},        // COM PSR SSR MDS(1)
+      {8, {2, 0x08, 0x10, 0x10, 0x20}},
+      {9, {0x10, 0x00, 0x20, 0x00, 0x10, 0x00, 0x20, 0x00}},
+      {10, {3}},
+      {11, {0x00, 0x64, 0x2B, 0xB7, 0x3E, 0xFA, 0x65, 0xBA}},
+      {12, {0xF0, 0x05}},
+      {13, {2, 0x00}},
+      {14, {3, 1, 2}},
+  });
+}
+
+}  // namespace
+
+TEST(Tshark, SyntheticEveryItemOfEachUap) {
+  require_tshark();
+  // Hand-made records using every item of each UAP (compound, repetitive, explicit and extended
+  // items radreg only skips), several blocks per datagram.
+  std::vector<Bytes> dgs;
+  Bytes multi = raw_block(48, {cat048_all_items(), cat048_all_items()});
+  const Bytes b21 = raw_block(21, {cat021_all_items()});
+  const Bytes b34 = raw_block(34, {cat034_all_items(), cat034_all_items()});
+  multi.insert(multi.end(), b21.begin(), b21.end());
+  multi.insert(multi.end(), b34.begin(), b34.end());
+  dgs.push_back(multi);
+  const DecodeResult r = decode(multi);
+  ASSERT_TRUE(r.ok()) << r.errors[0].to_string();
+  ASSERT_EQ(r.records.size(), 5u);
+  EXPECT_EQ(r.records[0].items, (std::uint64_t{1} << 28) - 1);  // FRN 1-28
+  EXPECT_EQ(r.records[2].items, ((std::uint64_t{1} << 42) - 1) | (std::uint64_t{3} << 47));
+  EXPECT_EQ(r.records[3].items, (std::uint64_t{1} << 14) - 1);
+  validate_datagrams("synthetic-all-items", dgs, 5);
+}
+
+TEST(Tshark, SyntheticRandomEncodedRecords) {
+  require_tshark();
+  // radreg-encoded random records with every decoded item over its full range (negative
+  // values, all extensions): tshark must read the same values from the same bytes.
+  RandomRecords rr(777, 0.85);
+  std::vector<Bytes> dgs;
+  for (int i = 0; i < 60; ++i) {
+    std::vector<cat048::Record> r48;
+    std::vector<cat021::Record> r21;
+    std::vector<cat034::Record> r34;
+    for (int k = 0; k < 8; ++k) r48.push_back(rr.cat048());
+    for (int k = 0; k < 8; ++k) r21.push_back(rr.cat021());
+    for (int k = 0; k < 4; ++k) r34.push_back(rr.cat034());
+    Bytes d;
+    ASSERT_FALSE(encode_block(std::span<const cat048::Record>(r48), d));
+    ASSERT_FALSE(encode_block(std::span<const cat021::Record>(r21), d));
+    ASSERT_FALSE(encode_block(std::span<const cat034::Record>(r34), d));
+    dgs.push_back(d);
+  }
+  validate_datagrams("synthetic-random", dgs, 60 * 20);
 }
