@@ -34,11 +34,11 @@ inline std::uint32_t le32(const std::uint8_t* p) {
          p[0];
 }
 
-/// Two's complement value of the low `bits` bits of v.
+/// Two's complement value of the low `bits` bits of v (1 <= bits <= 32).
 inline std::int32_t sign_extend(std::uint32_t v, int bits) {
-  const std::uint32_t m = std::uint32_t{1} << (bits - 1);
-  v &= (m << 1) - 1;
-  return static_cast<std::int32_t>(v ^ m) - static_cast<std::int32_t>(m);
+  const std::uint64_t m = std::uint64_t{1} << (bits - 1);
+  const std::uint64_t x = v & ((m << 1) - 1);
+  return static_cast<std::int32_t>(static_cast<std::int64_t>(x ^ m) - static_cast<std::int64_t>(m));
 }
 
 inline void put8(std::vector<std::uint8_t>& o, std::uint32_t v) {

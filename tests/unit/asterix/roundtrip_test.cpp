@@ -247,3 +247,22 @@ TEST(RoundTrip, EncoderRejectsUnrepresentableValues) {
   EXPECT_FALSE(encode_block(std::span<const cat048::Record>(many), big));
   EXPECT_EQ(big.size(), 40003u);
 }
+
+TEST(Wire, SignExtendAllWidths) {
+  // Regression (found by the fuzzer): 32-bit fields such as I021/131 overflowed int32.
+  EXPECT_EQ(wire::sign_extend(0x80000000u, 32), std::numeric_limits<std::int32_t>::min());
+  EXPECT_EQ(wire::sign_extend(0xFFFFFFFFu, 32), -1);
+  EXPECT_EQ(wire::sign_extend(0x7FFFFFFFu, 32), std::numeric_limits<std::int32_t>::max());
+  EXPECT_EQ(wire::sign_extend(0x3FFC, 14), -4);
+  EXPECT_EQ(wire::sign_extend(0xFFFF3FFC, 14), -4);  // bits above the field are ignored
+  EXPECT_EQ(wire::sign_extend(0x1FFF, 14), 8191);
+  EXPECT_EQ(wire::sign_extend(0x800000, 24), -8388608);
+  EXPECT_EQ(wire::sign_extend(1, 1), -1);
+  // Most negative high-resolution latitude/longitude decodes and re-encodes.
+  const std::vector<std::uint8_t> b = {21, 0, 12, 0x02, 0x80, 0, 0, 0, 0xFF, 0xFF, 0xFF, 0xFF};
+  const DecodeResult r = decode(b);
+  ASSERT_TRUE(r.ok());
+  const auto& p = *std::get<cat021::Record>(r.records[0].value).position_hr;
+  EXPECT_DOUBLE_EQ(p.lat_deg, -180.0);
+  EXPECT_DOUBLE_EQ(p.lon_deg, -180.0 / 1073741824);
+}
