@@ -263,6 +263,6 @@ TEST(Wire, SignExtendAllWidths) {
   const DecodeResult r = decode(b);
   ASSERT_TRUE(r.ok());
   const auto& p = *std::get<cat021::Record>(r.records[0].value).position_hr;
-  EXPECT_DOUBLE_EQ(p.lat_deg, -180.0);
+  EXPECT_DOUBLE_EQ(p.lat_deg, -360.0);  // -2^31 x 180 / 2^30: the most negative raw value
   EXPECT_DOUBLE_EQ(p.lon_deg, -180.0 / 1073741824);
 }
