@@ -38,7 +38,7 @@
 // a tracker's initiation upstream): TMP is per radar track. Plots without one are counted and
 // ignored. One Associator serves one radar: track numbers are taken as unique within it.
 //
-// Cost per plot: one grid query (9 cells), one K-Medoids on ~10-30 points when two or more
+// Cost per plot: one grid query (2 x 2 cells), one K-Medoids on ~10-30 points when two or more
 // flights share the gate, O(1) window update, one local spline for the pair. No pass over the
 // window or over all tracks per scan (the timeout sweep runs once per scan period).
 // Memory: ADS-B history (retention_s), gate points (a few scan periods), one ring buffer of at

@@ -37,7 +37,7 @@ bool height_gate(const RadarHeight& h, const AdsbPoint& a, const GateConfig& c) 
 }
 
 CoarseGate::CoarseGate(const GateConfig& config)
-    : config_(config), cell_(std::max(config.horizontal_radius_m, 1.0)) {}
+    : config_(config), cell_(2.0 * std::max(config.horizontal_radius_m, 1.0)) {}
 
 std::int64_t CoarseGate::key(double e, double n) const {
   const auto ce = static_cast<std::int64_t>(std::floor(e / cell_));
@@ -56,37 +56,43 @@ void CoarseGate::insert(const AdsbPoint& p) {
     slot = static_cast<std::uint32_t>(pool_.size());
     pool_.push_back(p);
   }
-  fifo_.push_back(slot);
-  cells_[key(p.enu_m.x(), p.enu_m.y())].push_back(slot);
+  auto& cell = cells_[key(p.enu_m.x(), p.enu_m.y())];
+  cell.push_back(slot);
+  fifo_.push_back({slot, &cell});
 }
 
 void CoarseGate::expire(Time cutoff) {
-  while (!fifo_.empty() && pool_[fifo_.front()].time < cutoff) {
-    const std::uint32_t slot = fifo_.front();
+  while (!fifo_.empty() && pool_[fifo_.front().slot].time < cutoff) {
+    const auto [slot, cell] = fifo_.front();
     fifo_.pop_front();
-    const AdsbPoint& p = pool_[slot];
-    auto it = cells_.find(key(p.enu_m.x(), p.enu_m.y()));
-    if (it != cells_.end()) {
-      auto& v = it->second;
-      auto pos = std::find(v.begin(), v.end(), slot);
-      if (pos != v.end()) {
-        *pos = v.back();
-        v.pop_back();
-      }
-      if (v.empty()) cells_.erase(it);
+    auto pos = std::find(cell->begin(), cell->end(), slot);
+    if (pos != cell->end()) {
+      *pos = cell->back();
+      cell->pop_back();
     }
     free_.push_back(slot);
+    // Empty cells are kept for reuse (flights keep passing through them) and swept now and
+    // then, so that the map stays bounded by the cells in recent use.
+    if (++expired_since_sweep_ > 4096) {
+      expired_since_sweep_ = 0;
+      for (auto c = cells_.begin(); c != cells_.end();) c = c->second.empty() ? cells_.erase(c) : std::next(c);
+    }
   }
 }
 
 void CoarseGate::query(Time t, const Eigen::Vector3d& enu_m, const RadarHeight& h,
                        std::vector<AdsbPoint>& out) const {
-  const auto ce = static_cast<std::int64_t>(std::floor(enu_m.x() / cell_));
-  const auto cn = static_cast<std::int64_t>(std::floor(enu_m.y() / cell_));
+  // Cells are twice the radius wide, so the disc around the point overlaps at most the 2 x 2
+  // cells on the side of the point's cell it is nearest to.
+  const double fe = enu_m.x() / cell_, fn = enu_m.y() / cell_;
+  const auto ce = static_cast<std::int64_t>(std::floor(fe));
+  const auto cn = static_cast<std::int64_t>(std::floor(fn));
+  const std::int64_t e0 = fe - static_cast<double>(ce) < 0.5 ? ce - 1 : ce;
+  const std::int64_t n0 = fn - static_cast<double>(cn) < 0.5 ? cn - 1 : cn;
   const double r2 = config_.horizontal_radius_m * config_.horizontal_radius_m;
-  for (std::int64_t de = -1; de <= 1; ++de) {
-    for (std::int64_t dn = -1; dn <= 1; ++dn) {
-      auto it = cells_.find(((ce + de) << 32) ^ ((cn + dn) & 0xffffffffLL));
+  for (std::int64_t e = e0; e <= e0 + 1; ++e) {
+    for (std::int64_t n = n0; n <= n0 + 1; ++n) {
+      auto it = cells_.find((e << 32) ^ (n & 0xffffffffLL));
       if (it == cells_.end()) continue;
       for (std::uint32_t slot : it->second) {
         const AdsbPoint& a = pool_[slot];

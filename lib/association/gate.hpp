@@ -72,8 +72,8 @@ inline bool time_gate(Time radar, Time adsb, const GateConfig& c) {
 /// |H_r - H_a| < H_lim, choosing the ADS-B height that matches H_r's kind (see above).
 bool height_gate(const RadarHeight& h, const AdsbPoint& a, const GateConfig& c);
 
-/// The recent ADS-B points, indexed by a uniform horizontal grid (cell = horizontal radius) so a
-/// gate query visits 3 x 3 cells. Points are expired in insertion order once older than a cutoff
+/// The recent ADS-B points, indexed by a uniform horizontal grid (cell = 2 x radius) so a
+/// gate query visits 2 x 2 cells. Points are expired in insertion order once older than a cutoff
 /// the caller gives (memory bounded by the ADS-B rate times the gate's time span).
 class CoarseGate {
  public:
@@ -98,8 +98,13 @@ class CoarseGate {
   double cell_;
   std::vector<AdsbPoint> pool_;
   std::vector<std::uint32_t> free_;
-  std::deque<std::uint32_t> fifo_;  // slots in insertion order
+  struct Queued {
+    std::uint32_t slot;
+    std::vector<std::uint32_t>* cell;  // stable: map nodes; only empty cells are ever erased
+  };
+  std::deque<Queued> fifo_;  // in insertion order
   std::unordered_map<std::int64_t, std::vector<std::uint32_t>> cells_;
+  std::size_t expired_since_sweep_ = 0;
 };
 
 }  // namespace radreg

@@ -8,6 +8,13 @@ Vote vote(const Eigen::Vector3d& radar_enu_m, std::vector<AdsbPoint>& gated,
           const ClusterConfig& config) {
   Vote v;
   if (gated.empty()) return v;
+  const Icao24 first = gated.front().icao24;
+  if (std::all_of(gated.begin(), gated.end(), [&](const AdsbPoint& a) { return a.icao24 == first; })) {
+    v.flights_in_gate = 1;  // one cluster holds every point: pure by construction
+    v.kind = VoteKind::kVote;
+    v.icao24 = first;
+    return v;
+  }
   std::sort(gated.begin(), gated.end(), [](const AdsbPoint& a, const AdsbPoint& b) {
     if (a.icao24 != b.icao24) return a.icao24 < b.icao24;
     if (a.time != b.time) return a.time < b.time;
@@ -17,11 +24,6 @@ Vote vote(const Eigen::Vector3d& radar_enu_m, std::vector<AdsbPoint>& gated,
   int k = 1;
   for (std::size_t i = 1; i < gated.size(); ++i) k += gated[i].icao24 != gated[i - 1].icao24;
   v.flights_in_gate = k;
-  if (k == 1) {  // one cluster holds every point: pure by construction
-    v.kind = VoteKind::kVote;
-    v.icao24 = gated.front().icao24;
-    return v;
-  }
   const auto n = static_cast<Eigen::Index>(gated.size());
   Eigen::Matrix3Xd pts(3, n + 1);
   const Eigen::Vector3d w(1.0, 1.0, config.vertical_weight);

@@ -1,6 +1,7 @@
 #include "sync/adsb_history.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace radreg {
@@ -53,22 +54,47 @@ void AdsbHistory::add(const AdsbPoint& p) {
   }
 }
 
+namespace {
+
+// Index of the first point with time > v (want_greater) or >= v, searched backwards from the
+// end: radar times are close to the newest reports, so this touches a few recent, cached points
+// instead of a binary search through the whole history; long searches fall back to bisection.
+std::size_t bound_from_end(std::span<const AdsbPoint> pts, Time v, bool want_greater) {
+  std::size_t i = pts.size();
+  for (int steps = 0; i > 0 && steps < 16; ++steps) {
+    const Time x = pts[i - 1].time;
+    if (want_greater ? x <= v : x < v) return i;
+    --i;
+  }
+  if (i == 0) return 0;
+  const auto end = pts.begin() + static_cast<std::ptrdiff_t>(i);
+  const auto it = want_greater
+                      ? std::upper_bound(pts.begin(), end, v,
+                                         [](Time a, const AdsbPoint& q) { return a < q.time; })
+                      : std::lower_bound(pts.begin(), end, v,
+                                         [](const AdsbPoint& q, Time a) { return q.time < a; });
+  return static_cast<std::size_t>(it - pts.begin());
+}
+
+}  // namespace
+
 std::optional<SplineState> AdsbHistory::sync(Icao24 icao24, Time t, Time max_knot_time) const {
   auto it = flights_.find(icao24);
   if (it == flights_.end()) return std::nullopt;
   auto pts = it->second.live();
   if (max_knot_time < std::numeric_limits<double>::infinity()) {
-    const auto end = std::upper_bound(pts.begin(), pts.end(), max_knot_time,
-                                      [](Time v, const AdsbPoint& q) { return v < q.time; });
-    pts = pts.first(static_cast<std::size_t>(end - pts.begin()));
+    pts = pts.first(bound_from_end(pts, max_knot_time, true));
   }
-  if (pts.size() < 2 || t < pts.front().time || t > pts.back().time) return std::nullopt;
-  const auto pos = std::lower_bound(pts.begin(), pts.end(), t,
-                                    [](const AdsbPoint& q, Time v) { return q.time < v; });
-  const std::size_t idx = static_cast<std::size_t>(pos - pts.begin());
+  if (pts.size() < 2 || !(t >= pts.front().time) || !(t <= pts.back().time)) return std::nullopt;
+  const std::size_t idx = bound_from_end(pts, t, false);
   const std::size_t k = std::max<std::size_t>(config_.sync_knots_each_side, 2);
   const std::size_t lo = idx > k ? idx - k : 0;
   const std::size_t hi = std::min(pts.size(), idx + k);
+  if (hi - lo <= 32) {
+    std::array<TimedPosition, 32> knots;
+    for (std::size_t i = lo; i < hi; ++i) knots[i - lo] = {pts[i].time, pts[i].enu_m};
+    return interpolate(std::span(knots.data(), hi - lo), t, config_.spline);
+  }
   std::vector<TimedPosition> knots;
   knots.reserve(hi - lo);
   for (std::size_t i = lo; i < hi; ++i) knots.push_back({pts[i].time, pts[i].enu_m});

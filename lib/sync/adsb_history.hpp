@@ -35,10 +35,10 @@ struct AdsbHistoryConfig {
   /// Spline rules used by sync() (gap limit, duplicate merging).
   SplineConfig spline;
   /// sync() fits the spline to at most this many knots on each side of the requested time: a
-  /// cubic spline's dependence on a knot decays by ~(2 - sqrt 3) ≈ 0.27 per interval, so 6 knots
-  /// each side give the global spline's value to ~1e-3 of the local curvature term, at a fixed
+  /// cubic spline's dependence on a knot decays by ~(2 - sqrt 3) ≈ 0.27 per interval, so 5 knots
+  /// each side give the global spline's value to ~1e-3 of the end-condition term, at a fixed
   /// cost per sync.
-  std::size_t sync_knots_each_side = 6;
+  std::size_t sync_knots_each_side = 5;
 };
 
 class AdsbHistory {

@@ -1,6 +1,7 @@
 #include "sync/spline.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace radreg {
@@ -43,16 +44,20 @@ TrackSpline::TrackSpline(std::span<const TimedPosition> samples, const SplineCon
   }
 }
 
-void TrackSpline::fit_run(const Run& run) {
-  const std::size_t n = run.last - run.first + 1;
+namespace {
+
+// Second derivatives m[0..n) of the not-a-knot cubic spline through the knots (t, y), n >= 1.
+// Scratch a, b, c, r: n entries each.
+void fit_not_a_knot(const double* t, const Eigen::Vector3d* y, Eigen::Vector3d* m, std::size_t n,
+                    double* a, double* b, double* c, Eigen::Vector3d* r) {
+  for (std::size_t i = 0; i < n; ++i) m[i].setZero();
   if (n <= 2) return;  // single knot (no value) or straight line (second derivatives zero)
-  const std::size_t o = run.first;
-  auto h = [&](std::size_t i) { return t_[o + i + 1] - t_[o + i]; };
-  auto d = [&](std::size_t i) -> Eigen::Vector3d { return (y_[o + i + 1] - y_[o + i]) / h(i); };
+  auto h = [&](std::size_t i) { return t[i + 1] - t[i]; };
+  auto d = [&](std::size_t i) -> Eigen::Vector3d { return (y[i + 1] - y[i]) / h(i); };
 
   if (n == 3) {  // not-a-knot on 3 knots = the interpolating parabola: constant curvature
-    const Eigen::Vector3d c = 2.0 * (d(1) - d(0)) / (h(0) + h(1));
-    for (std::size_t i = 0; i < 3; ++i) m_[o + i] = c;
+    const Eigen::Vector3d cc = 2.0 * (d(1) - d(0)) / (h(0) + h(1));
+    for (std::size_t i = 0; i < 3; ++i) m[i] = cc;
     return;
   }
 
@@ -61,45 +66,55 @@ void TrackSpline::fit_run(const Run& run) {
   // with M_0 and M_{n-1} eliminated through the not-a-knot conditions
   //   (M_1 - M_0)/h_0 = (M_2 - M_1)/h_1   and the mirror condition at the right end.
   // The reduced system is tridiagonal and strictly diagonally dominant: Thomas algorithm.
-  const std::size_t m = n - 2;
-  std::vector<double> a(m, 0.0), b(m, 0.0), c(m, 0.0);
-  std::vector<Eigen::Vector3d> r(m);
-  for (std::size_t k = 0; k < m; ++k) {
-    const std::size_t i = k + 1;
-    a[k] = h(i - 1);
-    b[k] = 2.0 * (h(i - 1) + h(i));
-    c[k] = h(i);
-    r[k] = 6.0 * (d(i) - d(i - 1));
+  const std::size_t k = n - 2;
+  for (std::size_t j = 0; j < k; ++j) {
+    const std::size_t i = j + 1;
+    a[j] = h(i - 1);
+    b[j] = 2.0 * (h(i - 1) + h(i));
+    c[j] = h(i);
+    r[j] = 6.0 * (d(i) - d(i - 1));
   }
-  {
-    const double h0 = h(0), h1 = h(1);
-    b[0] += h0 * (h0 + h1) / h1;
-    c[0] -= h0 * h0 / h1;
-    a[0] = 0.0;
+  const double h0 = h(0), h1 = h(1);
+  b[0] += h0 * (h0 + h1) / h1;
+  c[0] -= h0 * h0 / h1;
+  a[0] = 0.0;
+  const double hl = h(n - 2), hp = h(n - 3);  // last and previous interval
+  b[k - 1] += hl * (hp + hl) / hp;
+  a[k - 1] -= hl * hl / hp;
+  c[k - 1] = 0.0;
+  for (std::size_t j = 1; j < k; ++j) {
+    const double w = a[j] / b[j - 1];
+    b[j] -= w * c[j - 1];
+    r[j] -= w * r[j - 1];
   }
-  {
-    const double hl = h(n - 2), hp = h(n - 3);  // last and previous interval
-    b[m - 1] += hl * (hp + hl) / hp;
-    a[m - 1] -= hl * hl / hp;
-    c[m - 1] = 0.0;
-  }
-  for (std::size_t k = 1; k < m; ++k) {
-    const double w = a[k] / b[k - 1];
-    b[k] -= w * c[k - 1];
-    r[k] -= w * r[k - 1];
-  }
-  std::vector<Eigen::Vector3d> x(m);
-  x[m - 1] = r[m - 1] / b[m - 1];
-  for (std::size_t k = m - 1; k-- > 0;) x[k] = (r[k] - c[k] * x[k + 1]) / b[k];
-  for (std::size_t k = 0; k < m; ++k) m_[o + k + 1] = x[k];
-  {
-    const double h0 = h(0), h1 = h(1);
-    m_[o] = ((h0 + h1) * x[0] - h0 * x[1]) / h1;
-  }
-  {
-    const double hl = h(n - 2), hp = h(n - 3);
-    m_[o + n - 1] = ((hp + hl) * x[m - 1] - hl * x[m - 2]) / hp;
-  }
+  r[k - 1] /= b[k - 1];
+  for (std::size_t j = k - 1; j-- > 0;) r[j] = (r[j] - c[j] * r[j + 1]) / b[j];
+  for (std::size_t j = 0; j < k; ++j) m[j + 1] = r[j];
+  m[0] = ((h0 + h1) * r[0] - h0 * r[1]) / h1;
+  m[n - 1] = ((hp + hl) * r[k - 1] - hl * r[k - 2]) / hp;
+}
+
+// The spline on interval [t[i], t[i+1]] at x.
+SplineState evaluate(const double* t, const Eigen::Vector3d* y, const Eigen::Vector3d* m,
+                     std::size_t i, double x) {
+  const double h = t[i + 1] - t[i];
+  const double A = (t[i + 1] - x) / h, B = (x - t[i]) / h;
+  SplineState s;
+  s.position_m = A * y[i] + B * y[i + 1] +
+                 ((A * A * A - A) * m[i] + (B * B * B - B) * m[i + 1]) * (h * h / 6.0);
+  s.velocity_mps = (y[i + 1] - y[i]) / h - (3.0 * A * A - 1.0) / 6.0 * h * m[i] +
+                   (3.0 * B * B - 1.0) / 6.0 * h * m[i + 1];
+  return s;
+}
+
+}  // namespace
+
+void TrackSpline::fit_run(const Run& run) {
+  const std::size_t n = run.last - run.first + 1;
+  std::vector<double> a(n), b(n), c(n);
+  std::vector<Eigen::Vector3d> r(n);
+  fit_not_a_knot(t_.data() + run.first, y_.data() + run.first, m_.data() + run.first, n, a.data(),
+                 b.data(), c.data(), r.data());
 }
 
 std::optional<SplineState> TrackSpline::at(Time t) const {
@@ -124,16 +139,66 @@ std::optional<SplineState> TrackSpline::at(Time t) const {
       return std::nullopt;
     }
   }
-  const double h = t_[i + 1] - t_[i];
-  const double A = (t_[i + 1] - t) / h, B = (t - t_[i]) / h;
-  SplineState s;
-  s.position_m = A * y_[i] + B * y_[i + 1] +
-                 ((A * A * A - A) * m_[i] + (B * B * B - B) * m_[i + 1]) * (h * h / 6.0);
-  s.velocity_mps = (y_[i + 1] - y_[i]) / h - (3.0 * A * A - 1.0) / 6.0 * h * m_[i] +
-                   (3.0 * B * B - 1.0) / 6.0 * h * m_[i + 1];
-  return s;
+  return evaluate(t_.data(), y_.data(), m_.data(), i, t);
 }
 
 bool TrackSpline::covers(Time t) const { return at(t).has_value(); }
+
+std::optional<SplineState> interpolate(std::span<const TimedPosition> samples, Time t,
+                                       const SplineConfig& config) {
+  constexpr std::size_t kMax = 32;
+  if (samples.size() > kMax) return TrackSpline(samples, config).at(t);
+  if (!std::isfinite(t)) return std::nullopt;
+  std::array<TimedPosition, kMax> s;
+  std::size_t ns = 0;
+  for (const auto& p : samples) {
+    if (!std::isfinite(p.time) || !p.position_m.allFinite()) continue;
+    // Stable insertion sort (the samples are usually sorted already).
+    std::size_t j = ns++;
+    while (j > 0 && s[j - 1].time > p.time) {
+      s[j] = s[j - 1];
+      --j;
+    }
+    s[j] = p;
+  }
+  // Merge duplicates exactly as TrackSpline does.
+  std::array<double, kMax> tt;
+  std::array<Eigen::Vector3d, kMax> yy;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < ns;) {
+    std::size_t j = i + 1;
+    while (j < ns && s[j].time - s[i].time <= config.duplicate_tolerance_s) ++j;
+    double dt = 0.0;
+    Eigen::Vector3d y = Eigen::Vector3d::Zero();
+    for (std::size_t k = i; k < j; ++k) {
+      dt += s[k].time - s[i].time;
+      y += s[k].position_m;
+    }
+    const double cnt = static_cast<double>(j - i);
+    tt[n] = s[i].time + dt / cnt;
+    yy[n] = y / cnt;
+    ++n;
+    i = j;
+  }
+  // The run (piece between gaps) that covers t, if any.
+  for (std::size_t first = 0; first < n;) {
+    std::size_t last = first;
+    while (last + 1 < n && tt[last + 1] - tt[last] <= config.max_gap_s) ++last;
+    if (last > first && tt[first] <= t && t <= tt[last]) {
+      const std::size_t len = last - first + 1;
+      std::array<Eigen::Vector3d, kMax> m, r;
+      std::array<double, kMax> a, b, c;
+      fit_not_a_knot(tt.data() + first, yy.data() + first, m.data(), len, a.data(), b.data(),
+                     c.data(), r.data());
+      const auto it = std::upper_bound(tt.begin() + static_cast<std::ptrdiff_t>(first),
+                                       tt.begin() + static_cast<std::ptrdiff_t>(last + 1), t);
+      std::size_t i = static_cast<std::size_t>(it - tt.begin());
+      i = std::clamp<std::size_t>(i == 0 ? 0 : i - 1, first, last - 1);
+      return evaluate(tt.data() + first, yy.data() + first, m.data(), i - first, t);
+    }
+    first = last + 1;
+  }
+  return std::nullopt;
+}
 
 }  // namespace radreg

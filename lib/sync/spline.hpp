@@ -81,4 +81,9 @@ class TrackSpline {
   std::vector<Run> runs_;
 };
 
+/// One-shot evaluation: TrackSpline(samples, config).at(t), without building the object (no heap
+/// allocation for up to 32 samples). For the sync of a flight at one radar time.
+std::optional<SplineState> interpolate(std::span<const TimedPosition> samples, Time t,
+                                       const SplineConfig& config = {});
+
 }  // namespace radreg

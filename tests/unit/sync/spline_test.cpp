@@ -145,3 +145,37 @@ TEST(TrackSpline, NonFiniteSamplesAreIgnored) {
   EXPECT_EQ(s.knot_count(), 4u);
   EXPECT_LT((s.at(kT0 + 1.5)->position_m - cubic(kT0 + 1.5)).norm(), 1e-6);
 }
+
+TEST(TrackSpline, OneShotInterpolateEqualsTheSpline) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  SplineConfig cfg;
+  cfg.max_gap_s = 2.5;
+  cfg.duplicate_tolerance_s = 0.05;
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<TimedPosition> v;
+    double t = kT0;
+    const int n = 1 + trial % 30;
+    for (int i = 0; i < n; ++i) {
+      t += u(rng) < 0.1 ? 0.0 : (u(rng) < 0.15 ? 3.0 : 0.5 + u(rng));  // duplicates and gaps
+      v.push_back({t, Eigen::Vector3d(1e4 * u(rng), 1e4 * u(rng), 1e3 * u(rng))});
+    }
+    std::shuffle(v.begin(), v.end(), rng);
+    const TrackSpline s(v, cfg);
+    for (double x = kT0 - 0.5; x <= t + 0.5; x += 0.173) {
+      const auto a = s.at(x), b = interpolate(v, x, cfg);
+      ASSERT_EQ(a.has_value(), b.has_value()) << trial << " " << x - kT0;
+      if (a) {
+        EXPECT_EQ(a->position_m, b->position_m);
+        EXPECT_EQ(a->velocity_mps, b->velocity_mps);
+      }
+    }
+    for (const auto& k : s.knot_times()) {  // exactly on the knots, too
+      const auto a = s.at(k), b = interpolate(v, k, cfg);
+      ASSERT_EQ(a.has_value(), b.has_value());
+      if (a) {
+        EXPECT_EQ(a->position_m, b->position_m);
+      }
+    }
+  }
+}
