@@ -1,5 +1,6 @@
 #include "config.hpp"
 
+#include <filesystem>
 #include <set>
 
 #include "common/json_reader.hpp"
@@ -76,6 +77,13 @@ DaemonConfig load_config(const std::string& path) {
   c.status_period_s = root.number_or("status_period_s", c.status_period_s, 0.05, 3600);
   c.state_dir = root.string_or("state_dir", c.state_dir);
   root.finish();
+  // relative paths are relative to the config file's folder
+  const auto base = std::filesystem::path(path).parent_path();
+  auto resolve = [&](std::string& p) {
+    if (!p.empty() && std::filesystem::path(p).is_relative()) p = (base / p).lexically_normal().string();
+  };
+  resolve(c.dds.profiles_file);
+  resolve(c.state_dir);
   return c;
 }
 

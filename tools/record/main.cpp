@@ -30,8 +30,9 @@ struct Sink {
     const std::string s = j.dump();
     std::lock_guard lk(mu);
     out << s << '\n';
-    last_ns = std::chrono::steady_clock::now().time_since_epoch().count();
   }
+  /// --idle-exit counts from the last FilteredTrack (status samples keep coming while idle)
+  void touch() { last_ns = std::chrono::steady_clock::now().time_since_epoch().count(); }
 };
 
 template <class Msg, class Fn>
@@ -90,6 +91,7 @@ int main(int argc, char** argv) {
       j["plot_received_unix_s"] = m.plot_received_unix_s();
       sink.line(j);
       ++sink.tracks;
+      sink.touch();
     });
     auto lb = listener<msg::BiasEstimate>([&](const msg::BiasEstimate& m) { sink.line(to_json(radreg::dds::from_msg(m))); ++sink.biases; });
     auto ls = listener<msg::DaemonStatus>([&](const msg::DaemonStatus& m) {

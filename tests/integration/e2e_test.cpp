@@ -1,0 +1,110 @@
+// End to end over DDS: radregd, radreg-record and radreg-sim as real processes on their own DDS
+// domain, over the loopback-only profile.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include "common/recording.hpp"
+#include "common/scenario_file.hpp"
+#include "eval/score.hpp"
+#include "process.hpp"
+
+using namespace radreg;
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kBin = RADREG_BINARY_DIR;
+const std::string kSrc = RADREG_SOURCE_DIR;
+
+struct TestRun {
+  fs::path dir;
+  int domain;
+  std::string profiles = kSrc + "/config/fastdds-loopback.xml";
+
+  TestRun(const std::string& name, int dom) : domain(dom) {
+    dir = fs::path(::testing::TempDir()) / ("radreg-" + name + "-" + std::to_string(getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  std::string config(const std::string& radars_json, const std::string& extra = "") const {
+    const fs::path p = dir / "radregd.json";
+    std::ofstream(p) << "{ \"instance\": \"test\", \"dds\": { \"domain_id\": " << domain << ", \"profiles_file\": \""
+                     << profiles << "\" }, \"radars\": [" << radars_json << "],"
+                     << " \"input\": { \"time_reference\": \"data\" }, \"bias\": { \"recompute_interval_s\": 0.5,"
+                     << " \"min_new_pairs\": 200 }, \"status_period_s\": 0.2" << extra << " }";
+    return p.string();
+  }
+  std::vector<std::string> dds_args() const { return {"--domain", std::to_string(domain), "--profiles", profiles}; }
+};
+
+std::string radar_json(int id, double lat, double lon, double h, double scan) {
+  return "{ \"id\": " + std::to_string(id) + ", \"site\": { \"lat_deg\": " + std::to_string(lat) + ", \"lon_deg\": " +
+         std::to_string(lon) + ", \"height_m\": " + std::to_string(h) + " }, \"scan_period_s\": " + std::to_string(scan) + " }";
+}
+
+std::vector<std::string> cat(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+}  // namespace
+
+TEST(EndToEnd, FilteredTracksForEveryRadarTrackAndBetterThanRaw) {
+  TestRun run("e2e", 150);
+  const std::string scenario = std::string(RADREG_TEST_DATA) + "/scenarios/e2e-short.json";
+  const Scenario sc = load_scenario(scenario);
+  const SimOutput sim = simulate_file(sc);
+  const std::string cfg = run.config(radar_json(1, sc.radar.site.lat_deg, sc.radar.site.lon_deg, sc.radar.site.height_m, 4.0));
+
+  test::Process daemon({kBin + "/daemon/radregd", "--config", cfg}, (run.dir / "radregd.log").string());
+  ASSERT_TRUE(daemon.started());
+  const std::string rec = (run.dir / "rec.jsonl").string();
+  test::Process recorder(cat({kBin + "/tools/radreg-record", "--out", rec, "--idle-exit", "3"}, run.dds_args()),
+                         (run.dir / "record.log").string());
+  test::Process player(cat({kBin + "/tools/radreg-sim", "--scenario", scenario, "--speed", "100", "--wait-readers", "1"},
+                           run.dds_args()),
+                       (run.dir / "sim.log").string());
+  EXPECT_EQ(player.wait_exit(120s), 0) << "radreg-sim failed, see " << run.dir;
+  EXPECT_EQ(recorder.wait_exit(60s), 0) << "radreg-record failed, see " << run.dir;
+  daemon.signal(SIGTERM);
+  EXPECT_EQ(daemon.wait_exit(20s), 0) << "radregd did not stop cleanly on SIGTERM";
+
+  const Recording r = read_recording(rec);
+  EXPECT_EQ(r.bad_lines, 0u);
+  // every radar track of the scenario has filtered states, and one state per plot arrived
+  std::set<TrackNumber> seen;
+  for (const auto& t : r.tracks) seen.insert(t.track_number);
+  for (const auto& f : sim.flights) EXPECT_TRUE(seen.count(f.track_number)) << "no filtered track for " << f.track_number;
+  EXPECT_EQ(r.tracks.size(), sim.plots.size());
+  ASSERT_FALSE(r.biases.empty()) << "no BiasEstimate published";
+
+  const TrackScore s = score_tracks(sim, r.tracks, 3 * sc.radar.scan_period_s);
+  EXPECT_EQ(s.unmatched, 0u);
+  EXPECT_LT(s.filtered.range_m, s.raw.range_m);
+  EXPECT_LT(s.filtered.azimuth_deg, s.raw.azimuth_deg);
+  EXPECT_LT(s.filtered.elevation_deg, s.raw.elevation_deg);
+  // after the first bias, the correction is substantial (bias is ~5x the noise here)
+  EXPECT_LT(s.filtered_biased.elevation_deg, 0.5 * s.raw.elevation_deg);
+  EXPECT_LT(s.filtered_biased.azimuth_deg, 0.5 * s.raw.azimuth_deg);
+  if (!HasFailure()) fs::remove_all(run.dir);
+}
+
+TEST(EndToEnd, BadConfigIsFatalAndNamesTheKey) {
+  TestRun run("badcfg", 151);
+  const fs::path p = run.dir / "bad.json";
+  std::ofstream(p) << "{ \"radars\": [ { \"id\": 1, \"site\": { \"lat_deg\": 95, \"lon_deg\": 8, \"height_m\": 0 },"
+                      " \"scan_period_s\": 4 } ] }";
+  const std::string log = (run.dir / "out.log").string();
+  test::Process daemon({kBin + "/daemon/radregd", "--config", p.string()}, log);
+  EXPECT_EQ(daemon.wait_exit(10s), 1);
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(text.find("radars[0].site.lat_deg"), std::string::npos) << text;
+  EXPECT_NE(text.find("bad.json"), std::string::npos) << text;
+  if (!HasFailure()) fs::remove_all(run.dir);
+}
