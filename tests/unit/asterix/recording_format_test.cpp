@@ -133,7 +133,8 @@ TEST(Pcap, SkipsAndCountsNonUdpFrames) {
   cut.resize(cut.size() - 50);
   frames.push_back(cut);
   for (bool big : {false, true}) {
-    const PcapCapture c = parse_pcap(raw_pcap(frames, big));
+    const Bytes file = raw_pcap(frames, big);  // the datagrams' spans point into it
+    const PcapCapture c = parse_pcap(file);
     ASSERT_FALSE(c.error) << c.error->to_string();
     EXPECT_EQ(c.frames, frames.size());
     EXPECT_EQ(c.skipped_non_udp, 3u);
@@ -154,7 +155,8 @@ TEST(Pcap, SkipsAndCountsNonUdpFrames) {
 
 TEST(Pcap, RawIpAndLinuxCookedLinkTypes) {
   const Bytes ast = {48, 0, 3};
-  const PcapCapture raw = parse_pcap(raw_pcap({ipv4_udp(ast)}, false, 0xa1b2c3d4, 101));
+  const Bytes raw_file = raw_pcap({ipv4_udp(ast)}, false, 0xa1b2c3d4, 101);
+  const PcapCapture raw = parse_pcap(raw_file);
   ASSERT_FALSE(raw.error);
   ASSERT_EQ(raw.datagrams.size(), 1u);
   EXPECT_EQ(raw.datagrams[0].payload_offset_in_frame, 28u);
@@ -162,7 +164,8 @@ TEST(Pcap, RawIpAndLinuxCookedLinkTypes) {
   sll.insert(sll.end(), {0x08, 0x00});
   const Bytes ip = ipv4_udp(ast);
   sll.insert(sll.end(), ip.begin(), ip.end());
-  const PcapCapture cooked = parse_pcap(raw_pcap({sll}, false, 0xa1b2c3d4, 113));
+  const Bytes cooked_file = raw_pcap({sll}, false, 0xa1b2c3d4, 113);
+  const PcapCapture cooked = parse_pcap(cooked_file);
   ASSERT_FALSE(cooked.error);
   ASSERT_EQ(cooked.datagrams.size(), 1u);
   EXPECT_EQ(Bytes(cooked.datagrams[0].payload.begin(), cooked.datagrams[0].payload.end()), ast);
