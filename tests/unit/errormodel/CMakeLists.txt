@@ -1,0 +1,1 @@
+radreg_unit_test(errormodel radreg_errormodel)
