@@ -7,6 +7,7 @@
 #include <cmath>
 #include <ctime>
 
+#include "common/json_reader.hpp"
 #include "dds/adapter.hpp"
 #include "radregPubSubTypes.h"
 
@@ -56,6 +57,7 @@ std::array<double, 3> LatencyRecorder::take() {
 }
 
 Service::Service(DaemonConfig cfg) : cfg_(std::move(cfg)) {
+  live_.store(live_from(cfg_));
   for (const auto& rc : cfg_.radars) {
     auto r = std::make_unique<Radar>();
     r->engine = std::make_unique<RadarEngine>(rc, cfg_);
@@ -91,11 +93,22 @@ Service::~Service() {
   node_.reset();  // stops the listeners before the engines go
 }
 
-TimeWindow Service::time_window() const {
+std::shared_ptr<const LiveSettings> Service::live_from(const DaemonConfig& c) {
+  auto l = std::make_shared<LiveSettings>();
+  l->input = c.input;
+  l->wall_clock = c.input.time_reference == "wall";
+  l->status_period_s = c.status_period_s;
+  l->max_age_s = c.bias.max_age_s;
+  l->recompute_interval_s = c.bias.recompute_interval_s;
+  l->min_new_pairs = c.bias.min_new_pairs;
+  return l;
+}
+
+TimeWindow Service::time_window(const LiveSettings& l) const {
   TimeWindow w;
-  w.max_future_s = cfg_.input.max_future_s;
-  w.max_past_s = cfg_.input.max_past_s;
-  if (cfg_.input.time_reference == "wall") {
+  w.max_future_s = l.input.max_future_s;
+  w.max_past_s = l.input.max_past_s;
+  if (l.wall_clock) {
     w.reference = wall_now();
   } else {
     const double d = data_clock_.load(std::memory_order_relaxed);
@@ -120,7 +133,8 @@ void Service::reject(TopicCounters& c, Reject r, const std::string& detail) {
 void Service::on_plot(const msg::RadarPlot& m, double received_unix_s, std::chrono::steady_clock::time_point t0) {
   plots_.received.fetch_add(1, std::memory_order_relaxed);
   const RadarPlot p = dds::from_msg(m);
-  Reject r = check_plot(p, time_window(), cfg_.input.max_range_m);
+  const auto live = live_.load(std::memory_order_acquire);
+  Reject r = check_plot(p, time_window(*live), live->input.max_range_m);
   if (r != Reject::kNone) return reject(plots_, r, "plot of sensor " + std::to_string(p.sensor));
   const auto it = radars_.find(p.sensor);
   if (it == radars_.end()) return reject(plots_, Reject::kUnknownSensor, "plot of sensor " + std::to_string(p.sensor));
@@ -139,13 +153,13 @@ void Service::on_plot(const msg::RadarPlot& m, double received_unix_s, std::chro
   dds::to_msg(ft, received_unix_s, out);
   if (w_track_->write(&out)) tracks_published_.fetch_add(1, std::memory_order_relaxed);
   latency_.add(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-  if (it->second->engine->new_plots() >= cfg_.bias.min_new_pairs) worker_cv_.notify_one();
+  if (it->second->engine->new_plots() >= live->min_new_pairs) worker_cv_.notify_one();
 }
 
 void Service::on_adsb(const msg::AdsbReport& m) {
   adsb_.received.fetch_add(1, std::memory_order_relaxed);
   const AdsbReport a = dds::from_msg(m);
-  const Reject r = check_adsb(a, time_window());
+  const Reject r = check_adsb(a, time_window(*live_.load(std::memory_order_acquire)));
   if (r != Reject::kNone) return reject(adsb_, r, "ADS-B report of " + std::to_string(a.icao24));
   for (auto& [id, radar] : radars_) radar->engine->on_adsb(a);
   adsb_.accepted.fetch_add(1, std::memory_order_relaxed);
@@ -153,9 +167,11 @@ void Service::on_adsb(const msg::AdsbReport& m) {
 }
 
 void Service::worker_loop() {
-  const auto interval = std::chrono::duration<double>(cfg_.bias.recompute_interval_s);
   std::map<SensorId, std::chrono::steady_clock::time_point> last;
   while (!stop_) {
+    const auto live = live_.load(std::memory_order_acquire);
+    const auto interval = std::chrono::duration<double>(live->recompute_interval_s);
+    worker_heartbeat_ns_ = std::chrono::steady_clock::now().time_since_epoch().count();
     {
       std::unique_lock lk(worker_mu_);
       worker_cv_.wait_for(lk, std::chrono::duration_cast<std::chrono::milliseconds>(interval) / 4);
@@ -165,11 +181,12 @@ void Service::worker_loop() {
       RadarEngine& e = *radar->engine;
       const auto now = std::chrono::steady_clock::now();
       const bool due = now - last[id] >= interval;
-      if (e.new_plots() == 0 || (!due && e.new_plots() < cfg_.bias.min_new_pairs)) continue;
+      if (e.new_plots() == 0 || (!due && e.new_plots() < live->min_new_pairs)) continue;
       last[id] = now;
       bias_attempts_.fetch_add(1, std::memory_order_relaxed);
       const WorkerResult res = e.recompute_bias();
       if (res.accepted) {
+        save_state_now();
         const msg::BiasEstimate m = dds::to_msg(e.bias()->estimate);
         if (w_bias_->write(const_cast<msg::BiasEstimate*>(&m))) bias_published_.fetch_add(1, std::memory_order_relaxed);
         log::info("radar " + std::to_string(id) + ": bias v" + std::to_string(m.version()) + " from " +
@@ -205,6 +222,12 @@ void Service::publish_status() {
   add("bias.attempts", bias_attempts_.load());
   add("bias.rejected_by_guard", bias_rejected_by_guard_.load());
   add("status.published", status_published_.load());
+  add("state.saved", state_saved_.load());
+  add("state.save_errors", state_save_errors_.load());
+  add("state.restored", state_restored_.load());
+  add("state.ignored", state_ignored_.load());
+  add("config.reloads", reloads_.load());
+  add("config.reload_errors", reload_errors_.load());
   s.queue_depth(0);  // samples are processed in the DDS listener: no daemon-side queue
   const auto lat = latency_.take();
   s.latency_p50_us(lat[0]);
@@ -219,7 +242,7 @@ void Service::publish_status() {
     const double data_now = e.latest_time();
     const double age = b->estimate.version == 0 ? -1.0 : std::max(0.0, data_now - b->estimate.computed);
     ss.bias_age_s(age);
-    ss.bias_stale(age > cfg_.bias.max_age_s);
+    ss.bias_stale(age > live_.load()->max_age_s);
     ss.adsb_traffic(e.latest_adsb_time() > 0 && data_now - e.latest_adsb_time() < 60.0 && !b->associations.empty());
     ss.tracks(static_cast<std::uint32_t>(e.track_count()));
     ss.associated_tracks(static_cast<std::uint32_t>(b->associations.size()));
@@ -231,8 +254,83 @@ void Service::publish_status() {
   if (w_status_->write(&s)) status_published_.fetch_add(1, std::memory_order_relaxed);
 }
 
+void Service::restore_state() {
+  if (cfg_.state_dir.empty()) return;
+  const LoadedState st = load_state(cfg_.state_dir, cfg_.radars);
+  for (const auto& p : st.problems) {
+    log::warn(p);
+    state_ignored_.fetch_add(1);
+  }
+  for (const auto& [id, saved] : st.entries) {
+    auto snap = std::make_shared<BiasSnapshot>();
+    snap->estimate = saved.estimate;
+    snap->noise = saved.noise;
+    radars_.at(id)->engine->install(snap);
+    state_restored_.fetch_add(1);
+    log::notice("radar " + std::to_string(id) + ": restored bias v" + std::to_string(saved.estimate.version) + " (" +
+                saved.estimate.method + ") from " + state_file(cfg_.state_dir));
+    const msg::BiasEstimate m = dds::to_msg(saved.estimate);
+    if (w_bias_->write(const_cast<msg::BiasEstimate*>(&m))) bias_published_.fetch_add(1);
+  }
+}
+
+void Service::save_state_now() {
+  if (cfg_.state_dir.empty()) return;
+  std::map<SensorId, SavedBias> entries;
+  for (auto& [id, radar] : radars_) {
+    const auto b = radar->engine->bias();
+    if (b->estimate.version == 0) continue;
+    entries[id] = SavedBias{b->estimate, b->noise, radar->engine->radar().site};
+  }
+  if (entries.empty()) return;
+  std::lock_guard lk(state_mu_);
+  try {
+    save_state(cfg_.state_dir, entries);
+    state_saved_.fetch_add(1);
+  } catch (const std::exception& e) {
+    state_save_errors_.fetch_add(1);
+    log::err(std::string("cannot save state: ") + e.what());
+  }
+}
+
+void Service::reload_config() {
+  try {
+    DaemonConfig n = load_config(cfg_.source_file);
+    bool same_radars = n.radars.size() == cfg_.radars.size();
+    for (std::size_t i = 0; same_radars && i < n.radars.size(); ++i)
+      same_radars = n.radars[i].id == cfg_.radars[i].id && n.radars[i].site.lat_deg == cfg_.radars[i].site.lat_deg &&
+                    n.radars[i].site.lon_deg == cfg_.radars[i].site.lon_deg &&
+                    n.radars[i].site.height_m == cfg_.radars[i].site.height_m &&
+                    n.radars[i].scan_period_s == cfg_.radars[i].scan_period_s;
+    const bool same_dds = n.dds.domain_id == cfg_.dds.domain_id && n.dds.profiles_file == cfg_.dds.profiles_file &&
+                          n.dds.participant_profile == cfg_.dds.participant_profile && n.instance == cfg_.instance;
+    if (!same_radars || !same_dds || n.state_dir != cfg_.state_dir || n.filter.cv.q_horizontal != cfg_.filter.cv.q_horizontal ||
+        n.filter.cv.q_vertical != cfg_.filter.cv.q_vertical || n.filter.track_timeout_s != cfg_.filter.track_timeout_s) {
+      reload_errors_.fetch_add(1);
+      log::warn("SIGHUP: " + cfg_.source_file +
+                " changes radars, DDS, filter or state settings, which need a restart; nothing applied");
+      return;
+    }
+    // what can change live: input checks, bias scheduling and staleness, status period
+    live_.store(live_from(n), std::memory_order_release);
+    reloads_.fetch_add(1);
+    log::notice("SIGHUP: reloaded " + cfg_.source_file + " (input checks, bias schedule, status period)");
+  } catch (const ConfigError& e) {
+    reload_errors_.fetch_add(1);
+    log::err(std::string("SIGHUP: configuration not reloaded: ") + e.what());
+  }
+}
+
+bool Service::healthy() const {
+  const auto now = std::chrono::steady_clock::now().time_since_epoch().count();
+  const double limit_s = std::max(5.0, 3.0 * live_.load()->recompute_interval_s);
+  return static_cast<double>(now - worker_heartbeat_ns_.load()) < limit_s * 1e9;
+}
+
 int Service::run() {
   started_ = std::chrono::steady_clock::now();
+  worker_heartbeat_ns_ = started_.time_since_epoch().count();
+  restore_state();
   worker_ = std::thread([this] { worker_loop(); });
   sigset_t set;
   sigemptyset(&set);
@@ -242,23 +340,31 @@ int Service::run() {
   sd_notify(0, "READY=1\nSTATUS=running");
   log::notice(cfg_.instance + ": running on DDS domain " + std::to_string(cfg_.dds.domain_id) + " with " +
               std::to_string(radars_.size()) + " radar(s)");
-  const double period = cfg_.status_period_s;
-  timespec ts{static_cast<time_t>(period), static_cast<long>((period - std::floor(period)) * 1e9)};
+  bool was_healthy = true;
   for (;;) {
+    const double period = live_.load()->status_period_s;
+    const timespec ts{static_cast<time_t>(period), static_cast<long>((period - std::floor(period)) * 1e9)};
     siginfo_t info;
     const int sig = sigtimedwait(&set, &info, &ts);
     if (sig == SIGINT || sig == SIGTERM) {
       log::notice(std::string("received ") + (sig == SIGINT ? "SIGINT" : "SIGTERM") + ", stopping");
       break;
     }
-    if (sig == SIGHUP) log::warn("SIGHUP: configuration reload is not supported yet; restart radregd to apply changes");
+    if (sig == SIGHUP) reload_config();
     publish_status();
-    sd_notify(0, "WATCHDOG=1");
+    const bool ok = healthy();
+    if (ok) sd_notify(0, "WATCHDOG=1");  // withheld while unhealthy: systemd restarts us
+    if (ok != was_healthy) {
+      (ok ? log::notice : log::err)(ok ? "healthy again" : "bias worker stalled: withholding the watchdog");
+      sd_notify(0, ok ? "STATUS=running" : "STATUS=bias worker stalled");
+      was_healthy = ok;
+    }
   }
   sd_notify(0, "STOPPING=1");
   stop_ = true;
   worker_cv_.notify_all();
   if (worker_.joinable()) worker_.join();
+  save_state_now();
   publish_status();
   return 0;
 }

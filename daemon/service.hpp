@@ -17,6 +17,7 @@
 #include "dds/node.hpp"
 #include "engine.hpp"
 #include "log.hpp"
+#include "state.hpp"
 #include "radreg.h"
 #include "validate.hpp"
 
@@ -41,6 +42,16 @@ class LatencyRecorder {
   std::vector<double> v_;
 };
 
+/// The settings that SIGHUP may change while running (read by every thread as a snapshot).
+struct LiveSettings {
+  InputConfig input;
+  bool wall_clock = true;  ///< input.time_reference == "wall"
+  double status_period_s = 1.0;
+  double max_age_s = 3600.0;
+  double recompute_interval_s = 5.0;
+  std::size_t min_new_pairs = 200;
+};
+
 class Service {
  public:
   explicit Service(DaemonConfig cfg);
@@ -57,11 +68,16 @@ class Service {
     std::unique_ptr<RadarEngine> engine;
     std::mutex hot_mu;  ///< serialises on_plot per radar (DDS may call from several threads)
   };
-  TimeWindow time_window() const;
+  TimeWindow time_window(const LiveSettings& l) const;
+  static std::shared_ptr<const LiveSettings> live_from(const DaemonConfig& c);
   void note_time(double t);
   void worker_loop();
   void publish_status();
   void reject(TopicCounters& c, Reject r, const std::string& detail);
+  void restore_state();
+  void save_state_now();
+  void reload_config();
+  bool healthy() const;
 
   DaemonConfig cfg_;
   std::map<SensorId, std::unique_ptr<Radar>> radars_;
@@ -78,6 +94,11 @@ class Service {
   LatencyRecorder latency_;
   log::RateLimited bad_input_log_{5, std::chrono::seconds(60)};
 
+  std::atomic<std::uint64_t> state_saved_{0}, state_save_errors_{0}, state_restored_{0}, state_ignored_{0};
+  std::atomic<std::uint64_t> reloads_{0}, reload_errors_{0};
+  std::atomic<std::int64_t> worker_heartbeat_ns_{0};
+  std::mutex state_mu_;
+  std::atomic<std::shared_ptr<const LiveSettings>> live_;
   std::atomic<bool> stop_{false};
   std::mutex worker_mu_;
   std::condition_variable worker_cv_;

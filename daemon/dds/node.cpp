@@ -61,12 +61,12 @@ void apply(Qos& q, Stream s, int depth) {
     q.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
     q.history().depth = depth;
     q.resource_limits().max_samples_per_instance = depth;
-    q.resource_limits().max_samples = std::max(depth, 100000);
+    q.resource_limits().max_samples = 0;  // unlimited: bounded by instances x depth
   } else {
     q.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
     q.history().depth = 1;
     q.resource_limits().max_samples_per_instance = 1;
-    q.resource_limits().max_samples = 20000;
+    q.resource_limits().max_samples = 0;
   }
   q.resource_limits().allocated_samples = 100;
 }
