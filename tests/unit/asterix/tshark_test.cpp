@@ -43,6 +43,13 @@ void require_tshark() {
             "validation test; install it or set RADREG_ALLOW_NO_TSHARK=1 to skip.";
 }
 
+// GTEST_SKIP/FAIL in a helper only leave the helper: return from the test body as well.
+#define REQUIRE_TSHARK()                                                          \
+  do {                                                                            \
+    require_tshark();                                                             \
+    if (::testing::Test::IsSkipped() || ::testing::Test::HasFatalFailure()) return; \
+  } while (0)
+
 std::string run(const std::string& cmd, int* status) {
   std::string out;
   FILE* p = popen(cmd.c_str(), "r");
@@ -504,27 +511,27 @@ void validate_pcap(const std::string& name, std::size_t min_records) {
 }  // namespace
 
 TEST(Tshark, Spain79MinGps) {
-  require_tshark();
+  REQUIRE_TSHARK();
   validate_blocks(kGps79, 1830 + 951);
 }
 
 TEST(Tshark, Spain6sMultiRadarGps) {
-  require_tshark();
+  REQUIRE_TSHARK();
   validate_blocks(kGps6s, 770);
 }
 
 TEST(Tshark, CroatiaCat021Ast) {
-  require_tshark();
+  REQUIRE_TSHARK();
   validate_blocks(kAst21, 2);
 }
 
 TEST(Tshark, CroatiaCat034Cat048Pcap) {
-  require_tshark();
+  REQUIRE_TSHARK();
   validate_pcap(kPcap48, 128 + 34);
 }
 
 TEST(Tshark, CroatiaCat062PcapHasNoSupportedRecord) {
-  require_tshark();
+  REQUIRE_TSHARK();
   const auto file = read_file(data_path(kPcap62));
   const PcapCapture cap = parse_pcap(file);
   ASSERT_FALSE(cap.error);
@@ -683,7 +690,7 @@ Bytes cat034_all_items() {
 }  // namespace
 
 TEST(Tshark, SyntheticEveryItemOfEachUap) {
-  require_tshark();
+  REQUIRE_TSHARK();
   // Hand-made records using every item of each UAP (compound, repetitive, explicit and extended
   // items radreg only skips), several blocks per datagram.
   std::vector<Bytes> dgs;
@@ -703,7 +710,7 @@ TEST(Tshark, SyntheticEveryItemOfEachUap) {
 }
 
 TEST(Tshark, SyntheticRandomEncodedRecords) {
-  require_tshark();
+  REQUIRE_TSHARK();
   // radreg-encoded random records with every decoded item over its full range (negative
   // values, all extensions): tshark must read the same values from the same bytes.
   RandomRecords rr(777, 0.85);
