@@ -187,7 +187,7 @@ GeneticResult genetic_select(std::span<const RigidBias> candidates, const RigidF
     pop.swap(next);
     fit.swap(next_fit);
     const double b = fit[best_of()];
-    if (b < best - 1e-12 * std::max(1.0, std::abs(best))) {
+    if (b < best - cfg.stall_tolerance * std::abs(best)) {
       best = b;
       stall = 0;
     } else {

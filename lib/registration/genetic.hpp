@@ -50,7 +50,8 @@ class RigidFitness {
 struct GeneticConfig {
   std::size_t population = 24;
   int generations = 30;
-  int stall_generations = 6;         ///< stop after this many generations without improvement
+  int stall_generations = 5;         ///< stop after this many generations without improvement
+  double stall_tolerance = 1e-4;     ///< an improvement is a relative fall of the best by more
   std::size_t elite = 2;
   std::size_t tournament = 3;
   double crossover_rate = 0.8;

@@ -25,7 +25,7 @@ enum class IcpCorrespondence { kNearestNeighbour = 0, kTime = 1 };
 struct IcpConfig {
   IcpCorrespondence correspondence = IcpCorrespondence::kNearestNeighbour;
   int max_iterations = 20;
-  std::size_t max_source_points = 48;   ///< strided subsample of the source cloud (0: all)
+  std::size_t max_source_points = 32;   ///< strided subsample of the source cloud (0: all)
   double trim_share = 0.9;              ///< keep this share of the closest correspondences
   double max_distance_m = 0.0;          ///< > 0: also drop correspondences farther than this
   double rotation_prior_weight_m2 = 0.0;  ///< λ of refine_rigid (m²); 0: plain least squares

@@ -68,7 +68,7 @@ ModelChoice choose_model(std::span<const MatchedPair> pairs, const ModelChoiceCo
 
   std::vector<MatchedPair> train, test;
   train.reserve(pairs.size());
-  test.reserve(pairs.size() / k + 1);
+  test.reserve(pairs.size());
   for (std::size_t i = 0; i < pairs.size(); ++i) (held[i] ? test : train).push_back(pairs[i]);
   out.train_pairs = train.size();
   out.heldout_pairs = test.size();

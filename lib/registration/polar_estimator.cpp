@@ -15,18 +15,44 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
-using Row3x5 = Eigen::Matrix<double, 3, kPolarParams>;
+constexpr std::size_t kCoarsePairs = 4096;  // coarse-stage subsample
+constexpr std::size_t kScalePairs = 1024;   // MAD scale during the iterations
+constexpr std::size_t kFinalScalePairs = 8192;  // MAD scale of the final estimate
 using Free = std::array<bool, kPolarParams>;
 
+// One pair: ADS-B position/velocity, the measurement (radians), and the model linearised in Δt
+// about a reference Δt_ref: the truth p_ref = a − Δt_ref·v, its range, the measured-minus-
+// reference angle differences and the derivatives of (range, azimuth, elevation) with respect
+// to Δt there. Everything but Δt enters the model linearly, so with this reference each
+// iteration is a few flops per pair; the reference is recomputed (exactly, atan2 etc.) whenever
+// Δt has moved from it by enough that the neglected second-order term could matter
+// (|Δt − Δt_ref|·|v|/r > 1e-4: below 1e-8 rad and 1 mm).
 struct PairData {
   Vec3 a, v;
-  double r, az, el;  // measured, radians
+  double mr, maz, mel;  // measured range (m), azimuth and elevation (rad)
+  double r, eaz, eel;   // reference range; wrap(maz − az_ref), mel − el_ref
+  double dr, daz, del;  // d(range, az, el)/dΔt at the reference
 };
 
 double wrap_pi(double x) {
   x = std::fmod(x + kPi, 2.0 * kPi);
   if (x < 0.0) x += 2.0 * kPi;
   return x - kPi;
+}
+
+void relinearise(PairData& d, double dt) {
+  const Vec3 p = d.a - dt * d.v;
+  const double h2 = p.x() * p.x() + p.y() * p.y();
+  const double h = std::sqrt(h2);
+  const double r2 = h2 + p.z() * p.z();
+  const double r = std::sqrt(r2);
+  d.r = r;
+  d.eaz = wrap_pi(d.maz - std::atan2(p.x(), p.y()));
+  d.eel = d.mel - std::atan2(p.z(), h);
+  d.dr = -p.dot(d.v) / r;
+  d.daz = -(p.y() * d.v.x() - p.x() * d.v.y()) / h2;
+  d.del = -((-p.z() * p.x() / (r2 * h)) * d.v.x() + (-p.z() * p.y() / (r2 * h)) * d.v.y() +
+            (h / r2) * d.v.z());
 }
 
 // Internal parameter vector: (r₀ m, g, α₀ rad, ε₀ rad, Δt s).
@@ -46,27 +72,52 @@ PolarBias to_bias(const PolarVector& t) {
   return b;
 }
 
-// Residual e = measured − predicted and, optionally, J = ∂predicted/∂θ (internal units).
-void model(const PairData& d, const PolarVector& th, Vec3& e, Row3x5* jac) {
-  const Vec3 p = d.a - th[4] * d.v;
-  const double h2 = p.x() * p.x() + p.y() * p.y();
-  const double h = std::sqrt(h2);
-  const double r2 = h2 + p.z() * p.z();
-  const double r = std::sqrt(r2);
-  const double az = std::atan2(p.x(), p.y());
-  const double el = std::atan2(p.z(), h);
-  e[0] = d.r - (th[1] * r + th[0]);
-  e[1] = wrap_pi(d.az - (az + th[2]));
-  e[2] = d.el - (el + th[3]);
-  if (jac) {
-    const Vec3 gr = p / r;
-    const Vec3 gaz(p.y() / h2, -p.x() / h2, 0.0);
-    const Vec3 gel(-p.z() * p.x() / (r2 * h), -p.z() * p.y() / (r2 * h), h / r2);
-    Row3x5& j = *jac;
-    j << 1.0, r, 0.0, 0.0, -th[1] * gr.dot(d.v),
-         0.0, 0.0, 1.0, 0.0, -gaz.dot(d.v),
-         0.0, 0.0, 0.0, 1.0, -gel.dot(d.v);
+// Residual e = measured − predicted and the non-constant Jacobian entries of the predicted
+// measurement: J = [[1, j01, 0, 0, j04], [0, 0, 1, 0, j14], [0, 0, 0, 1, j24]].
+struct Lin {
+  Vec3 e;
+  double j01, j04, j14, j24;
+};
+inline Lin evaluate(const PairData& d, const PolarVector& th, double dt_ref) {
+  const double x = th[4] - dt_ref;
+  const double rr = d.r + x * d.dr;
+  Lin l;
+  l.e = Vec3(d.mr - (th[1] * rr + th[0]), d.eaz - (x * d.daz + th[2]), d.eel - (x * d.del + th[3]));
+  l.j01 = rr;
+  l.j04 = th[1] * d.dr;
+  l.j14 = d.daz;
+  l.j24 = d.del;
+  return l;
+}
+
+// Adds Jᵀ diag(w) J and Jᵀ diag(w) e (physical internal units) for one pair.
+inline void add(const Lin& l, const Vec3& w, PolarMatrix& h, PolarVector* g) {
+  const double w0 = w[0], w1 = w[1], w2 = w[2];
+  h(0, 0) += w0;
+  h(0, 1) += w0 * l.j01;
+  h(0, 4) += w0 * l.j04;
+  h(1, 1) += w0 * l.j01 * l.j01;
+  h(1, 4) += w0 * l.j01 * l.j04;
+  h(2, 2) += w1;
+  h(2, 4) += w1 * l.j14;
+  h(3, 3) += w2;
+  h(3, 4) += w2 * l.j24;
+  h(4, 4) += w0 * l.j04 * l.j04 + w1 * l.j14 * l.j14 + w2 * l.j24 * l.j24;
+  if (g) {
+    const double a = w0 * l.e[0], b = w1 * l.e[1], c = w2 * l.e[2];
+    (*g)[0] += a;
+    (*g)[1] += a * l.j01;
+    (*g)[2] += b;
+    (*g)[3] += c;
+    (*g)[4] += a * l.j04 + b * l.j14 + c * l.j24;
   }
+}
+
+// Upper triangle → full, then normalise: Hₙ = S H S.
+PolarMatrix finish(PolarMatrix h, const PolarVector& scale) {
+  for (int r = 0; r < kPolarParams; ++r)
+    for (int c = 0; c < r; ++c) h(r, c) = h(c, r);
+  return scale.asDiagonal() * h * scale.asDiagonal();
 }
 
 std::vector<int> free_indices(const Free& f) {
@@ -80,7 +131,7 @@ Eigen::MatrixXd sub(const PolarMatrix& m, const std::vector<int>& idx) {
   const auto k = static_cast<Eigen::Index>(idx.size());
   Eigen::MatrixXd s(k, k);
   for (Eigen::Index a = 0; a < k; ++a)
-    for (Eigen::Index b = 0; b < k; ++b) s(a, b) = m(idx[a], idx[b]);
+    for (Eigen::Index b = 0; b < k; ++b) s(a, b) = m(idx[static_cast<std::size_t>(a)], idx[static_cast<std::size_t>(b)]);
   return s;
 }
 
@@ -94,7 +145,7 @@ void hold_unobservable(const PolarMatrix& fn, Free& free, double ratio) {
     if (lmin * ratio * ratio >= 1.0) return;  // data σ along it = 1/√λ ≤ ratio
     Eigen::Index j = 0;
     es.eigenvectors().col(0).cwiseAbs().maxCoeff(&j);
-    free[idx[static_cast<std::size_t>(j)]] = false;
+    free[static_cast<std::size_t>(idx[static_cast<std::size_t>(j)])] = false;
   }
 }
 
@@ -107,6 +158,25 @@ Polar predict_polar(const MatchedPair& pair, const PolarBias& b) {
           t.elevation_deg + b.elevation_offset_deg};
 }
 
+namespace {
+
+// The data of one fit with its Δt linearisation reference.
+struct Problem {
+  std::vector<PairData> data;
+  double dt_ref = 0.0;
+  double kappa = 0.0;  // max |v|/r: how fast the model moves with Δt
+
+  void relinearise_at(double dt) {
+    dt_ref = dt;
+    for (PairData& d : data) relinearise(d, dt_ref);
+  }
+  void maybe_relinearise(double dt) {
+    if (std::abs(dt - dt_ref) * kappa > 1e-4) relinearise_at(dt);
+  }
+};
+
+}  // namespace
+
 PolarFit estimate_polar_bias(std::span<const MatchedPair> pairs, const Prior& prior,
                              const PolarEstimatorConfig& cfg) {
   PolarFit fit;
@@ -118,107 +188,161 @@ PolarFit estimate_polar_bias(std::span<const MatchedPair> pairs, const Prior& pr
   scale << prior.polar_scale.range_offset_m, prior.polar_scale.range_gain,
       prior.polar_scale.azimuth_offset_deg * kDeg, prior.polar_scale.elevation_offset_deg * kDeg,
       prior.polar_scale.time_offset_s;
+  PolarVector unit;  // output units (m, 1, deg, deg, s) = internal × unit
+  unit << 1.0, 1.0, 1.0 / kDeg, 1.0 / kDeg, 1.0;
+  const PolarVector out_scale = scale.cwiseProduct(unit);
   fit.bias = prior.polar_mean;
-  for (int j = 0; j < kPolarParams; ++j) {
-    fit.held[j] = true;
-    fit.covariance(j, j) = fit.crlb(j, j) = 0.0;
-  }
+  fit.held.fill(true);
+  for (int j = 0; j < kPolarParams; ++j) fit.covariance(j, j) = fit.crlb(j, j) = out_scale[j] * out_scale[j];
   if (n < 10) return fit;
 
-  std::vector<PairData> data(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const MatchedPair& p = pairs[k * n_all / n];
-    data[k] = {p.adsb_enu_m, p.adsb_vel_enu_mps, p.radar.range_m, p.radar.azimuth_deg * kDeg,
-               p.radar.elevation_deg * kDeg};
-  }
-
   PolarVector th = cfg.initial ? to_internal(*cfg.initial) : prior_mean;
-  Vec3 sigma(prior.range_sigma_m, prior.azimuth_sigma_deg * kDeg, prior.elevation_sigma_deg * kDeg);
   Free free = cfg.estimate;
   for (int j = 0; j < kPolarParams; ++j)
-    if (!free[j]) th[j] = prior_mean[j];
+    if (!free[static_cast<std::size_t>(j)]) th[j] = prior_mean[j];
 
-  std::vector<Vec3> res(n);
-  std::vector<double> comp, scratch;
-  // Residuals at th; σ from 1.4826·MAD (on ≤ max_sub residuals when `fast`).
-  auto update_residuals = [&](bool fast) {
-    for (std::size_t i = 0; i < n; ++i) model(data[i], th, res[i], nullptr);
-    const std::size_t max_sub = 4096;
-    const std::size_t m = (!fast || n <= max_sub) ? n : max_sub;
-    comp.resize(m);
-    for (int k = 0; k < 3; ++k) {
-      for (std::size_t s = 0; s < m; ++s) comp[s] = res[s * n / m][k];
-      sigma[k] = std::max(mad_sigma(comp, scratch), 1e-12);
+  // All pairs, and a strided subsample for the coarse stage.
+  Problem full, coarse;
+  full.data.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const MatchedPair& p = pairs[k * n_all / n];
+    PairData& d = full.data[k];
+    d.a = p.adsb_enu_m;
+    d.v = p.adsb_vel_enu_mps;
+    d.mr = p.radar.range_m;
+    d.maz = p.radar.azimuth_deg * kDeg;
+    d.mel = p.radar.elevation_deg * kDeg;
+    full.kappa = std::max(full.kappa, d.v.norm() / std::max(d.a.norm(), 1.0));
+  }
+  const std::size_t n_coarse = std::min<std::size_t>(n, kCoarsePairs);
+  coarse.data.resize(n_coarse);
+  for (std::size_t k = 0; k < n_coarse; ++k) coarse.data[k] = full.data[k * n / n_coarse];
+  coarse.kappa = full.kappa;
+  coarse.relinearise_at(th[4]);
+  const double coarse_gain = static_cast<double>(n) / static_cast<double>(n_coarse);
+
+  Vec3 sigma(prior.range_sigma_m, prior.azimuth_sigma_deg * kDeg, prior.elevation_sigma_deg * kDeg);
+  std::vector<double> c0, c1, c2, scratch;
+  // σ per axis = 1.4826·MAD of the residuals of (≤ max_sub strided pairs of) `pb` at th.
+  auto estimate_sigma = [&](const Problem& pb, std::size_t max_sub) {
+    const std::size_t np = pb.data.size();
+    const std::size_t m = (max_sub == 0 || max_sub >= np) ? np : max_sub;
+    c0.resize(m);
+    c1.resize(m);
+    c2.resize(m);
+    for (std::size_t i = 0; i < m; ++i) {
+      const Vec3 e = evaluate(pb.data[i * np / m], th, pb.dt_ref).e;
+      c0[i] = e[0];
+      c1[i] = e[1];
+      c2[i] = e[2];
     }
+    sigma = Vec3(mad_sigma(c0, scratch), mad_sigma(c1, scratch), mad_sigma(c2, scratch))
+                .cwiseMax(Vec3::Constant(1e-12));
   };
-  // Normalised information Σ Jₙᵀ diag(1/σ²) Jₙ at th (all five parameters).
-  auto information = [&]() {
+  // Normalised information Σ Jₙᵀ diag(1/σ²) Jₙ of `pb` at th.
+  auto information = [&](const Problem& pb) {
     PolarMatrix f = PolarMatrix::Zero();
     const Vec3 w = sigma.cwiseAbs2().cwiseInverse();
-    Row3x5 j;
-    Vec3 e;
-    for (std::size_t i = 0; i < n; ++i) {
-      model(data[i], th, e, &j);
-      const Row3x5 jn = j * scale.asDiagonal();
-      f.noalias() += jn.transpose() * w.asDiagonal() * jn;
-    }
-    return f;
+    for (const PairData& d : pb.data) add(evaluate(d, th, pb.dt_ref), w, f, nullptr);
+    return finish(f, scale);
   };
-
-  hold_unobservable(information(), free, cfg.unobservable_ratio);
-  for (int j = 0; j < kPolarParams; ++j)
-    if (!free[j]) th[j] = prior_mean[j];
-
+  // Gauss–Newton / Huber IRLS on `pb` from th; returns false if the system is not solvable.
   int total_it = 0;
-  for (int outer = 0; outer < 4; ++outer) {
+  auto solve = [&](Problem& pb, bool first_plain, int max_it, double tol) {
     const std::vector<int> idx = free_indices(free);
-    fit.converged = idx.empty();
-    for (int it = 0; it < cfg.max_iterations && !idx.empty(); ++it) {
-      update_residuals(true);
+    if (idx.empty()) {
+      fit.converged = true;
+      return true;
+    }
+    fit.converged = false;
+    for (int it = 0; it < max_it; ++it) {
       ++total_it;
-      const bool robust = (it > 0 || outer > 0 || cfg.initial.has_value());
+      // From the prior the first iteration is plain least squares with the nominal σ (the
+      // residuals still contain the whole bias); then Huber IRLS with the MAD scale.
+      const bool robust = it > 0 || !first_plain;
+      if (robust) estimate_sigma(pb, kScalePairs);
       PolarMatrix h = PolarMatrix::Zero();
       PolarVector g = PolarVector::Zero();
       const Vec3 inv_s2 = sigma.cwiseAbs2().cwiseInverse();
-      Row3x5 j;
-      Vec3 e;
-      for (std::size_t i = 0; i < n; ++i) {
-        model(data[i], th, e, &j);
+      for (const PairData& d : pb.data) {
+        const Lin l = evaluate(d, th, pb.dt_ref);
         Vec3 w = inv_s2;
         if (robust)
-          for (int k = 0; k < 3; ++k) w[k] *= huber_weight(e[k] / sigma[k], cfg.huber_k);
-        const Row3x5 jn = j * scale.asDiagonal();
-        const Row3x5 wj = w.asDiagonal() * jn;
-        h.noalias() += jn.transpose() * wj;
-        g.noalias() += wj.transpose() * e;
+          for (int k = 0; k < 3; ++k) w[k] *= huber_weight(l.e[k] / sigma[k], cfg.huber_k);
+        add(l, w, h, &g);
       }
-      const Eigen::MatrixXd hs = sub(h, idx);
+      const PolarMatrix hn = finish(h, scale);
+      const PolarVector gn = scale.cwiseProduct(g);
+      const Eigen::MatrixXd hs = sub(hn, idx);
       Eigen::VectorXd gs(static_cast<Eigen::Index>(idx.size()));
-      for (std::size_t a = 0; a < idx.size(); ++a) gs[static_cast<Eigen::Index>(a)] = g[idx[a]];
+      for (std::size_t a = 0; a < idx.size(); ++a) gs[static_cast<Eigen::Index>(a)] = gn[idx[a]];
       const Eigen::LDLT<Eigen::MatrixXd> ldlt(hs);
-      if (ldlt.info() != Eigen::Success) return fit;
+      if (ldlt.info() != Eigen::Success) return false;
       const Eigen::VectorXd step = ldlt.solve(gs);
-      if (!step.allFinite()) return fit;
+      if (!step.allFinite()) return false;
       for (std::size_t a = 0; a < idx.size(); ++a)
         th[idx[a]] += scale[idx[a]] * step[static_cast<Eigen::Index>(a)];
-      if (robust && step.cwiseAbs().maxCoeff() < cfg.tolerance) {
+      pb.maybe_relinearise(th[4]);
+      // Converged when every parameter moved by < `tolerance` of its current standard error.
+      const Eigen::VectorXd sd =
+          ldlt.solve(Eigen::MatrixXd::Identity(hs.rows(), hs.cols())).diagonal().cwiseSqrt();
+      if (robust && (step.cwiseAbs().array() < tol * sd.array()).all()) {
         fit.converged = true;
         break;
       }
     }
-    update_residuals(false);
+    return true;
+  };
+  auto hold_at_prior = [&]() {
+    for (int k = 0; k < kPolarParams; ++k)
+      if (!free[static_cast<std::size_t>(k)]) th[k] = prior_mean[k];
+  };
+
+  // Observability with the nominal noise before fitting (coarse information scaled to all).
+  hold_unobservable(coarse_gain * information(coarse), free, cfg.unobservable_ratio);
+  hold_at_prior();
+
+  // Coarse stage on the subsample, then the full data from there (one exact relinearisation).
+  if (!solve(coarse, !cfg.initial.has_value(), cfg.max_iterations, 4.0 * cfg.tolerance)) return fit;
+  full.relinearise_at(th[4]);
+  for (int outer = 0; outer < 4; ++outer) {
+    if (!solve(full, false, cfg.max_iterations, cfg.tolerance)) return fit;
+    estimate_sigma(full, kFinalScalePairs);
     // Re-check observability with the estimated noise; refit if something else must be held.
     Free again = free;
-    hold_unobservable(information(), again, cfg.unobservable_ratio);
+    hold_unobservable(information(full), again, cfg.unobservable_ratio);
     if (again == free) break;
     free = again;
-    for (int k = 0; k < kPolarParams; ++k)
-      if (!free[k]) th[k] = prior_mean[k];
+    hold_at_prior();
+    full.maybe_relinearise(th[4]);
   }
   fit.iterations = total_it;
+  const std::vector<PairData>& data = full.data;
+  const double dt_ref = full.dt_ref;
 
-  // Relative bound of each parameter with all five free (pseudo-inverse of the information).
-  const PolarMatrix fn = information();
+  // Information (CRLB), and the Huber sandwich A⁻¹BA⁻¹, at the estimate, all parameters.
+  PolarMatrix f = PolarMatrix::Zero(), a = PolarMatrix::Zero(), b = PolarMatrix::Zero();
+  std::size_t outside = 0;
+  {
+    const Vec3 inv_s2 = sigma.cwiseAbs2().cwiseInverse();
+    for (const PairData& d : data) {
+      const Lin l = evaluate(d, th, dt_ref);
+      Vec3 dpsi, psi2;
+      for (int k = 0; k < 3; ++k) {
+        const double u = l.e[k] / sigma[k];
+        const bool inside = std::abs(u) <= cfg.huber_k;
+        outside += inside ? 0 : 1;
+        dpsi[k] = inside ? inv_s2[k] : 0.0;
+        const double psi = inside ? u : std::copysign(cfg.huber_k, u);
+        psi2[k] = psi * psi * inv_s2[k];
+      }
+      add(l, inv_s2, f, nullptr);
+      add(l, dpsi, a, nullptr);
+      add(l, psi2, b, nullptr);
+    }
+  }
+  const PolarMatrix fn = finish(f, scale), an = finish(a, scale), bn = finish(b, scale);
+  fit.downweighted_share = static_cast<double>(outside) / (3.0 * static_cast<double>(n));
   {
     const Eigen::SelfAdjointEigenSolver<PolarMatrix> es(fn);
     const PolarVector inv_l = es.eigenvalues().cwiseMax(1e-12).cwiseInverse();
@@ -226,40 +350,11 @@ PolarFit estimate_polar_bias(std::span<const MatchedPair> pairs, const Prior& pr
     fit.relative_bound = pinv.diagonal().cwiseSqrt().cwiseMin(1e6);
   }
 
-  // Sandwich covariance and CRLB of the free parameters, normalised coordinates.
   const std::vector<int> idx = free_indices(free);
-  PolarMatrix a = PolarMatrix::Zero(), b = PolarMatrix::Zero();
-  std::size_t outside = 0;
-  {
-    Row3x5 j;
-    Vec3 e;
-    const Vec3 inv_s2 = sigma.cwiseAbs2().cwiseInverse();
-    for (std::size_t i = 0; i < n; ++i) {
-      model(data[i], th, e, &j);
-      const Row3x5 jn = j * scale.asDiagonal();
-      Vec3 dpsi, psi2;
-      for (int k = 0; k < 3; ++k) {
-        const double u = e[k] / sigma[k];
-        const bool inside = std::abs(u) <= cfg.huber_k;
-        outside += inside ? 0 : 1;
-        dpsi[k] = inside ? inv_s2[k] : 0.0;
-        const double psi = inside ? u : std::copysign(cfg.huber_k, u);
-        psi2[k] = psi * psi * inv_s2[k];
-      }
-      a.noalias() += jn.transpose() * dpsi.asDiagonal() * jn;
-      b.noalias() += jn.transpose() * psi2.asDiagonal() * jn;
-    }
-  }
-  fit.downweighted_share = static_cast<double>(outside) / (3.0 * static_cast<double>(n));
-
-  // Output units: (m, 1, deg, deg, s) = internal × u.
-  PolarVector unit;
-  unit << 1.0, 1.0, 1.0 / kDeg, 1.0 / kDeg, 1.0;
-  const PolarVector out_scale = scale.cwiseProduct(unit);
   fit.covariance.setZero();
   fit.crlb.setZero();
   if (!idx.empty()) {
-    const Eigen::MatrixXd fs = sub(fn, idx), as = sub(a, idx), bs = sub(b, idx);
+    const Eigen::MatrixXd fs = sub(fn, idx), as = sub(an, idx), bs = sub(bn, idx);
     const auto k = static_cast<Eigen::Index>(idx.size());
     const Eigen::MatrixXd eye = Eigen::MatrixXd::Identity(k, k);
     const Eigen::MatrixXd crlb = fs.ldlt().solve(eye);
@@ -268,14 +363,15 @@ PolarFit estimate_polar_bias(std::span<const MatchedPair> pairs, const Prior& pr
     if (!crlb.allFinite() || !cov.allFinite()) return fit;
     for (Eigen::Index r = 0; r < k; ++r)
       for (Eigen::Index c = 0; c < k; ++c) {
-        const double s = out_scale[idx[r]] * out_scale[idx[c]];
-        fit.crlb(idx[r], idx[c]) = crlb(r, c) * s;
-        fit.covariance(idx[r], idx[c]) = cov(r, c) * s;
+        const int ir = idx[static_cast<std::size_t>(r)], ic = idx[static_cast<std::size_t>(c)];
+        const double s = out_scale[ir] * out_scale[ic];
+        fit.crlb(ir, ic) = crlb(r, c) * s;
+        fit.covariance(ir, ic) = cov(r, c) * s;
       }
   }
   for (int j = 0; j < kPolarParams; ++j) {
-    fit.held[j] = !free[j];
-    if (!free[j]) {
+    fit.held[static_cast<std::size_t>(j)] = !free[static_cast<std::size_t>(j)];
+    if (!free[static_cast<std::size_t>(j)]) {
       th[j] = prior_mean[j];
       fit.covariance(j, j) = fit.crlb(j, j) = out_scale[j] * out_scale[j];
     }

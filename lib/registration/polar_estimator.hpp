@@ -55,7 +55,7 @@ using PolarMatrix = Eigen::Matrix<double, kPolarParams, kPolarParams>;
 struct PolarEstimatorConfig {
   int max_iterations = 20;
   double huber_k = 1.345;
-  double tolerance = 1e-6;           ///< stop when the normalised step is below this
+  double tolerance = 0.05;           ///< stop when every step < this × its standard error
   double unobservable_ratio = 0.5;
   /// false = hold that parameter at its prior mean regardless of the data.
   std::array<bool, kPolarParams> estimate = {true, true, true, true, true};

@@ -1,5 +1,6 @@
 #include "registration/ransac.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -82,7 +83,7 @@ RansacResult ransac_align(std::span<const Vec3> from, std::span<const Vec3> to,
   if (!have_sample) {
     // Degenerate (collinear) cloud: translation-only 1-point hypotheses.
     res.translation_only = true;
-    const int count = std::min<int>(cfg.iterations, static_cast<int>(n));
+    int count = std::min<int>(cfg.iterations, static_cast<int>(n));
     for (int it = 0; it < count; ++it) {
       const std::size_t i = rng.index(n);
       RigidTransform h;
@@ -93,6 +94,13 @@ RansacResult ransac_align(std::span<const Vec3> from, std::span<const Vec3> to,
       if (sc < best_score) {
         best_score = sc;
         best = h;
+        const double w = static_cast<double>(inl) / static_cast<double>(eval.size());
+        if (w >= 1.0 - 1e-12) {
+          count = std::min(count, cfg.min_iterations);
+        } else if (w > 0.0) {
+          const double k = std::log(1.0 - cfg.confidence) / std::log(1.0 - w);
+          count = std::min(count, std::max(cfg.min_iterations, static_cast<int>(std::ceil(k))));
+        }
       }
     }
   }
@@ -112,7 +120,7 @@ RansacResult ransac_align(std::span<const Vec3> from, std::span<const Vec3> to,
       }
     }
     if (fi.empty()) break;
-    cur = refine_rigid(fi, ti, cur, cfg.rotation_prior_weight_m2, 2);
+    cur = refine_rigid(fi, ti, cur, cfg.rotation_prior_weight_m2, 1);
   }
   std::size_t inl = 0;
   for (std::size_t i = 0; i < n; ++i)

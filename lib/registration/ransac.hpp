@@ -19,7 +19,7 @@ namespace radreg {
 
 struct RansacConfig {
   int iterations = 64;               ///< at most this many hypotheses
-  int min_iterations = 8;            ///< at least this many (when the cloud allows)
+  int min_iterations = 5;            ///< at least this many (when the cloud allows)
   double inlier_distance_m = 500.0;  ///< τ: |to_i − T(from_i)| < τ is an inlier
   double min_inlier_share = 0.5;     ///< success needs at least this share of inliers
   double confidence = 0.999;         ///< adaptive stop once P(an all-inlier sample drawn) ≥ this

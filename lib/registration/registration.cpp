@@ -1,6 +1,7 @@
 #include "registration/registration.hpp"
 
 #include <set>
+#include <vector>
 #include <utility>
 
 namespace radreg {
@@ -14,7 +15,12 @@ BiasReport estimate_bias(std::span<const MatchedPair> pairs, const RegistrationC
     for (const MatchedPair& p : pairs) keys.insert({p.track_number, p.icao24});
     rep.tracks_used = keys.size();
   }
-  rep.before = residual_stats(pairs, Bias{});
+  std::vector<MatchedPair> stats_pairs;
+  const std::size_t ns = (cfg.max_stats_pairs == 0 || cfg.max_stats_pairs >= pairs.size())
+                             ? pairs.size() : cfg.max_stats_pairs;
+  stats_pairs.reserve(ns);
+  for (std::size_t k = 0; k < ns; ++k) stats_pairs.push_back(pairs[k * pairs.size() / ns]);
+  rep.before = residual_stats(stats_pairs, Bias{});
   if (pairs.size() < cfg.min_pairs) {
     rep.after = rep.before;
     return rep;
@@ -30,8 +36,11 @@ BiasReport estimate_bias(std::span<const MatchedPair> pairs, const RegistrationC
   rep.polar = std::move(mc.polar);
 
   if (cfg.refit_on_all && rep.chosen == BiasModel::kRigid) {
-    RigidFit all = mc.all_candidates.empty() ? fit_rigid_bias(pairs, cfg.rigid, prior)
-                                             : fit_rigid_bias(pairs, mc.all_candidates, cfg.rigid, prior);
+    // With the ML refit on, refit the training estimate on all pairs (the GA's choice among the
+    // training tracks' biases stays); the paper-only pipeline reruns the GA on all candidates.
+    RigidFit all = cfg.rigid.refine            ? refit_rigid_bias(pairs, rep.rigid, cfg.rigid)
+                   : mc.all_candidates.empty() ? fit_rigid_bias(pairs, cfg.rigid, prior)
+                                               : fit_rigid_bias(pairs, mc.all_candidates, cfg.rigid, prior);
     if (all.valid) {
       rep.rigid = std::move(all);
       rep.rigid_refit = true;
@@ -56,7 +65,7 @@ BiasReport estimate_bias(std::span<const MatchedPair> pairs, const RegistrationC
     rep.covariance = rep.polar.covariance;
     rep.crlb = rep.polar.crlb;
   }
-  rep.after = residual_stats(pairs, rep.bias);
+  rep.after = residual_stats(stats_pairs, rep.bias);
   rep.valid = true;
   return rep;
 }

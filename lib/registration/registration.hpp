@@ -31,6 +31,7 @@ struct RegistrationConfig {
   ModelChoiceConfig choice;
   bool refit_on_all = true;       ///< refit the chosen model on all pairs
   std::size_t min_pairs = 30;     ///< fewer pairs: no estimate (report.valid = false)
+  std::size_t max_stats_pairs = 4096;  ///< residual statistics on a strided subsample (0: all)
 };
 
 struct BiasReport {
@@ -46,8 +47,8 @@ struct BiasReport {
   /// Of the chosen model's parameters: rigid 6×6 (δω rad, δt m; see RigidFit), polar 5×5
   /// (m, 1, deg, deg, s; see PolarFit); empty for kNone.
   Eigen::MatrixXd covariance, crlb;
-  ResidualStats before;           ///< all pairs, no correction
-  ResidualStats after;            ///< all pairs, corrected with `bias`
+  ResidualStats before;           ///< no correction (≤ max_stats_pairs pairs, strided)
+  ResidualStats after;            ///< the same pairs, corrected with `bias`
   std::size_t tracks_used = 0;    ///< distinct (track, flight) pairs in the input
   std::size_t pairs_used = 0;
 };

@@ -15,6 +15,9 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
+constexpr std::size_t kCoarsePairs = 4096;  // coarse stage of the refit
+constexpr std::size_t kScalePairs = 1024;   // MAD scale during the iterations
+constexpr std::size_t kFinalScalePairs = 8192;  // MAD scale of the final estimate
 
 Mat3 skew(const Vec3& v) {
   Mat3 s;
@@ -22,21 +25,56 @@ Mat3 skew(const Vec3& v) {
   return s;
 }
 
-// Accumulates Jᵀ diag(w) J and Jᵀ diag(w) e for J = [−[d]×, I] (3×6), w per ENU axis.
-void accumulate(const Vec3& d, const Vec3& w, const Vec3& e, Mat6& h, Vec6& g) {
-  const Mat3 s = skew(d);
-  const Mat3 jw = -s;  // ∂h/∂δω
-  const Mat3 jwt_w = jw.transpose() * w.asDiagonal();
-  h.block<3, 3>(0, 0).noalias() += jwt_w * jw;
-  h.block<3, 3>(0, 3).noalias() += jwt_w;
-  h.block<3, 3>(3, 3).diagonal() += w;
-  g.head<3>().noalias() += jwt_w * e;
-  g.tail<3>() += w.cwiseProduct(e);
-}
+// Normal equations Σ Jᵀ diag(w) J, Σ Jᵀ diag(w) e for J = [−[d]×, I] (3×6), w per ENU axis,
+// accumulated in scalars. Row k of J: (0, d_z, −d_y, 1, 0, 0), (−d_z, 0, d_x, 0, 1, 0),
+// (d_y, −d_x, 0, 0, 0, 1).
+struct Normal6 {
+  double h00 = 0, h01 = 0, h02 = 0, h11 = 0, h12 = 0, h22 = 0;
+  double h04 = 0, h05 = 0, h13 = 0, h15 = 0, h23 = 0, h24 = 0;
+  double w0 = 0, w1 = 0, w2 = 0;
+  double g0 = 0, g1 = 0, g2 = 0, g3 = 0, g4 = 0, g5 = 0;
 
-void symmetrise(Mat6& h) {
-  h.block<3, 3>(3, 0) = h.block<3, 3>(0, 3).transpose();
-}
+  void add(const Vec3& d, const Vec3& w, const Vec3& e) {
+    const double dx = d.x(), dy = d.y(), dz = d.z(), a = w.x(), b = w.y(), c = w.z();
+    h00 += b * dz * dz + c * dy * dy;
+    h01 -= c * dx * dy;
+    h02 -= b * dx * dz;
+    h11 += a * dz * dz + c * dx * dx;
+    h12 -= a * dy * dz;
+    h22 += a * dy * dy + b * dx * dx;
+    h04 -= b * dz;
+    h05 += c * dy;
+    h13 += a * dz;
+    h15 -= c * dx;
+    h23 -= a * dy;
+    h24 += b * dx;
+    w0 += a;
+    w1 += b;
+    w2 += c;
+    const double ae = a * e.x(), be = b * e.y(), ce = c * e.z();
+    g0 += -be * dz + ce * dy;
+    g1 += ae * dz - ce * dx;
+    g2 += -ae * dy + be * dx;
+    g3 += ae;
+    g4 += be;
+    g5 += ce;
+  }
+  Mat6 h() const {
+    Mat6 m;
+    m << h00, h01, h02, 0.0, h04, h05,
+         h01, h11, h12, h13, 0.0, h15,
+         h02, h12, h22, h23, h24, 0.0,
+         0.0, h13, h23, w0, 0.0, 0.0,
+         h04, 0.0, h24, 0.0, w1, 0.0,
+         h05, h15, 0.0, 0.0, 0.0, w2;
+    return m;
+  }
+  Vec6 g() const {
+    Vec6 v;
+    v << g0, g1, g2, g3, g4, g5;
+    return v;
+  }
+};
 
 }  // namespace
 
@@ -80,6 +118,116 @@ std::vector<TrackCandidate> rigid_candidates(std::span<const TrackCloud> clouds,
   return out;
 }
 
+namespace {
+
+// Huber ML refit from `start` (unless cfg.refine is false) and the covariance/CRLB at the result.
+void refine_and_covariance(std::span<const Vec3> meas, std::span<const Vec3> adsb,
+                           const RigidBias& start, const RigidEstimatorConfig& cfg, RigidFit& fit) {
+  const std::size_t n = meas.size();
+  // Huber-weighted Gauss–Newton: meas ≈ R·adsb + t + N(0, diag σ²), σ per ENU axis from the
+  // residuals. Coarse to fine: iterate on a strided subsample of ≤ kCoarsePairs pairs, then on
+  // all pairs from there (typically 1–2 iterations).
+  Mat3 rot = start.rotation;
+  Vec3 tr = start.translation_m;
+  std::vector<double> scratch, sx, sy, sz;
+  Vec3 sigma = Vec3::Ones();
+  // σ per axis = 1.4826·MAD of the residuals of ≤ max_sub strided pairs of (m, a) at (rot, tr).
+  auto estimate_sigma = [&](std::span<const Vec3> m, std::span<const Vec3> a, std::size_t max_sub) {
+    const std::size_t np = m.size();
+    const std::size_t ms = std::min(np, max_sub);
+    sx.resize(ms);
+    sy.resize(ms);
+    sz.resize(ms);
+    for (std::size_t k = 0; k < ms; ++k) {
+      const std::size_t i = k * np / ms;
+      const Vec3 e = m[i] - rot * a[i] - tr;
+      sx[k] = e.x();
+      sy[k] = e.y();
+      sz[k] = e.z();
+    }
+    sigma = Vec3(mad_sigma(sx, scratch), mad_sigma(sy, scratch), mad_sigma(sz, scratch))
+                .cwiseMax(Vec3::Constant(1e-3));
+  };
+  Vec3 c = Vec3::Zero();  // rotation centre of the updates (any point; the centroid conditions best)
+  for (std::size_t i = 0; i < n; ++i) c += rot * adsb[i];
+  c /= static_cast<double>(n);
+  auto irls = [&](std::span<const Vec3> m, std::span<const Vec3> a, int max_it, double tol) {
+    for (int it = 0; it < max_it; ++it) {
+      estimate_sigma(m, a, kScalePairs);
+      Normal6 ne;
+      const Vec3 inv_s2 = sigma.cwiseAbs2().cwiseInverse();
+      for (std::size_t i = 0; i < m.size(); ++i) {
+        const Vec3 q = rot * a[i];
+        const Vec3 e = m[i] - q - tr;
+        const Vec3 w(huber_weight(e.x() / sigma.x(), cfg.huber_k) * inv_s2.x(),
+                     huber_weight(e.y() / sigma.y(), cfg.huber_k) * inv_s2.y(),
+                     huber_weight(e.z() / sigma.z(), cfg.huber_k) * inv_s2.z());
+        ne.add(q - c, w, e);
+      }
+      const Eigen::LDLT<Mat6> ldlt(ne.h());
+      const Vec6 delta = ldlt.solve(ne.g());
+      if (!delta.allFinite()) return;
+      // Update, rotating about c: x ↦ exp(δω)(x − c) + c + δt'.
+      const Mat3 dr = rotation_exp(delta.head<3>());
+      rot = dr * rot;
+      tr = dr * (tr - c) + c + delta.tail<3>();
+      ++fit.refine_iterations;
+      // Converged when every parameter moved by < `tol` of its standard error.
+      const Vec6 sd = ldlt.solve(Mat6::Identity()).diagonal().cwiseSqrt();
+      if ((delta.cwiseAbs().array() < tol * sd.array()).all()) return;
+    }
+  };
+  if (cfg.refine) {
+    const std::size_t nc = std::min(n, kCoarsePairs);
+    if (nc < n) {
+      std::vector<Vec3> mc(nc), ac(nc);
+      for (std::size_t k = 0; k < nc; ++k) {
+        mc[k] = meas[k * n / nc];
+        ac[k] = adsb[k * n / nc];
+      }
+      irls(mc, ac, cfg.refine_iterations, 0.2);
+    }
+    irls(meas, adsb, cfg.refine_iterations, 0.05);
+  }
+
+  estimate_sigma(meas, adsb, kFinalScalePairs);
+  // Covariance (Huber sandwich) and CRLB at the estimate, centred parameters, then shifted to
+  // the origin: δt = δt' + [c]× δω.
+  Normal6 na, nb, nf;
+  const Vec3 inv_s2 = sigma.cwiseAbs2().cwiseInverse();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 q = rot * adsb[i];
+    const Vec3 e = meas[i] - q - tr;
+    const Vec3 d = q - c;
+    Vec3 dpsi, psi2;
+    for (int k = 0; k < 3; ++k) {
+      const double u = e[k] / sigma[k];
+      const bool inside = std::abs(u) <= cfg.huber_k;
+      dpsi[k] = inside ? inv_s2[k] : 0.0;
+      const double psi = inside ? u : (u > 0 ? cfg.huber_k : -cfg.huber_k);
+      psi2[k] = psi * psi * inv_s2[k];
+    }
+    na.add(d, dpsi, e);
+    nb.add(d, psi2, e);
+    nf.add(d, inv_s2, e);
+  }
+  const Mat6 a = na.h(), b = nb.h(), f = nf.h();
+  Mat6 t = Mat6::Identity();
+  t.block<3, 3>(3, 0) = skew(c);
+  const Mat6 crlb_c = f.ldlt().solve(Mat6::Identity());
+  const Mat6 ainv = a.ldlt().solve(Mat6::Identity());
+  const Mat6 sandwich = ainv * b * ainv.transpose();
+  const Mat6 crlb_o = t * crlb_c * t.transpose();
+  const Mat6 cov_o = t * sandwich * t.transpose();
+  fit.crlb = 0.5 * (crlb_o + crlb_o.transpose());
+  fit.covariance = floor_to_bound(cov_o, fit.crlb);
+  fit.noise_sigma_m = sigma;
+  fit.bias = {rot, tr};
+  fit.valid = std::isfinite(fit.covariance.trace());
+}
+
+}  // namespace
+
 RigidFit fit_rigid_bias(std::span<const MatchedPair> pairs,
                         std::span<const TrackCandidate> candidates,
                         const RigidEstimatorConfig& cfg, const Prior& prior) {
@@ -112,85 +260,27 @@ RigidFit fit_rigid_bias(std::span<const MatchedPair> pairs,
   fit.ga_nearest_candidate = ga.nearest_candidate;
   fit.ga_generations = ga.generations;
 
-  // Huber-weighted Gauss–Newton on all pairs: meas ≈ R·adsb + t + N(0, diag σ²).
-  Mat3 rot = ga.best.rotation;
-  Vec3 tr = ga.best.translation_m;
-  std::vector<double> ex(n), ey(n), ez(n), scratch;
-  Vec3 sigma = Vec3::Ones();
-  auto residuals = [&]() {
-    for (std::size_t i = 0; i < n; ++i) {
-      const Vec3 e = meas[i] - rot * adsb[i] - tr;
-      ex[i] = e.x();
-      ey[i] = e.y();
-      ez[i] = e.z();
-    }
-    sigma = Vec3(mad_sigma(ex, scratch), mad_sigma(ey, scratch), mad_sigma(ez, scratch))
-                .cwiseMax(Vec3::Constant(1e-3));
-  };
-  residuals();
-  const int iters = cfg.refine ? cfg.refine_iterations : 0;
-  Vec3 c = Vec3::Zero();
-  for (std::size_t i = 0; i < n; ++i) c += rot * adsb[i];
-  c /= static_cast<double>(n);
-  for (int it = 0; it < iters; ++it) {
-    Mat6 h = Mat6::Zero();
-    Vec6 g = Vec6::Zero();
-    const Vec3 inv_s2 = sigma.cwiseAbs2().cwiseInverse();
-    for (std::size_t i = 0; i < n; ++i) {
-      const Vec3 e(ex[i], ey[i], ez[i]);
-      const Vec3 u = e.cwiseQuotient(sigma);
-      const Vec3 w(huber_weight(u.x(), cfg.huber_k) * inv_s2.x(),
-                   huber_weight(u.y(), cfg.huber_k) * inv_s2.y(),
-                   huber_weight(u.z(), cfg.huber_k) * inv_s2.z());
-      accumulate(rot * adsb[i] - c, w, e, h, g);
-    }
-    symmetrise(h);
-    const Vec6 delta = h.ldlt().solve(g);
-    // Update, rotating about c: x ↦ exp(δω)(x − c) + c + δt'.
-    const Mat3 dr = rotation_exp(delta.head<3>());
-    rot = dr * rot;
-    tr = dr * (tr - c) + c + delta.tail<3>();
-    residuals();
-    fit.refine_iterations = it + 1;
-    // Converged when the step moves a point at the centroid's distance by < 1 mm.
-    if (delta.head<3>().norm() * c.norm() + delta.tail<3>().norm() < 1e-3) break;
-  }
+  refine_and_covariance(meas, adsb, ga.best, cfg, fit);
+  return fit;
+}
 
-  // Covariance (Huber sandwich) and CRLB at the estimate, centred parameters, then shifted to
-  // the origin: δt = δt' + [c]× δω.
-  Mat6 a = Mat6::Zero(), b = Mat6::Zero(), f = Mat6::Zero();
-  Vec6 dummy = Vec6::Zero();
-  const Vec3 inv_s2 = sigma.cwiseAbs2().cwiseInverse();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 e(ex[i], ey[i], ez[i]);
-    const Vec3 d = rot * adsb[i] - c;
-    Vec3 dpsi, psi2;
-    for (int k = 0; k < 3; ++k) {
-      const double u = e[k] / sigma[k];
-      const bool inside = std::abs(u) <= cfg.huber_k;
-      dpsi[k] = inside ? inv_s2[k] : 0.0;
-      const double psi = inside ? u : (u > 0 ? cfg.huber_k : -cfg.huber_k);
-      psi2[k] = psi * psi * inv_s2[k];
-    }
-    accumulate(d, dpsi, e, a, dummy);
-    accumulate(d, psi2, e, b, dummy);
-    accumulate(d, inv_s2, e, f, dummy);
+RigidFit refit_rigid_bias(std::span<const MatchedPair> pairs, const RigidFit& start,
+                          const RigidEstimatorConfig& cfg) {
+  RigidFit fit = start;
+  fit.valid = false;
+  fit.refine_iterations = 0;
+  if (pairs.size() < 6) return fit;
+  const std::size_t n_all = pairs.size();
+  const std::size_t n = (cfg.max_refine_pairs == 0 || cfg.max_refine_pairs >= n_all)
+                            ? n_all : cfg.max_refine_pairs;
+  std::vector<Vec3> meas(n), adsb(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const MatchedPair& p = pairs[k * n_all / n];
+    meas[k] = polar_to_enu(p.radar);
+    adsb[k] = p.adsb_enu_m;
   }
-  symmetrise(a);
-  symmetrise(b);
-  symmetrise(f);
-  Mat6 t = Mat6::Identity();
-  t.block<3, 3>(3, 0) = skew(c);
-  const Mat6 crlb_c = f.ldlt().solve(Mat6::Identity());
-  const Mat6 ainv = a.ldlt().solve(Mat6::Identity());
-  const Mat6 sandwich = ainv * b * ainv.transpose();
-  const Mat6 crlb_o = t * crlb_c * t.transpose();
-  const Mat6 cov_o = t * sandwich * t.transpose();
-  fit.crlb = 0.5 * (crlb_o + crlb_o.transpose());
-  fit.covariance = floor_to_bound(cov_o, fit.crlb);
-  fit.noise_sigma_m = sigma;
-  fit.bias = {rot, tr};
-  fit.valid = std::isfinite(fit.covariance.trace());
+  fit.pairs_used = n;
+  refine_and_covariance(meas, adsb, start.bias, cfg, fit);
   return fit;
 }
 

@@ -93,6 +93,12 @@ RigidFit fit_rigid_bias(std::span<const MatchedPair> pairs,
                         std::span<const TrackCandidate> candidates,
                         const RigidEstimatorConfig& config, const Prior& prior);
 
+/// The ML refit (`refine`) of an earlier fit's bias on other pairs (e.g. all pairs after a fit on
+/// a training part), with covariance/CRLB there; GA fields and candidates are kept from `start`.
+/// With refine = false only the covariance/CRLB are re-evaluated at start.bias.
+RigidFit refit_rigid_bias(std::span<const MatchedPair> pairs, const RigidFit& start,
+                          const RigidEstimatorConfig& config);
+
 /// The whole pipeline on `pairs`.
 RigidFit fit_rigid_bias(std::span<const MatchedPair> pairs, const RigidEstimatorConfig& config,
                         const Prior& prior);

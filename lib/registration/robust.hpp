@@ -3,6 +3,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 #include <span>
 #include <vector>
 
@@ -17,8 +19,7 @@ double mad_sigma(std::span<const double> x, std::vector<double>& scratch);
 
 /// Huber IRLS weight ψ(u)/u for a normalised residual u: 1 inside ±k, k/|u| outside.
 inline double huber_weight(double u, double k) {
-  const double a = u < 0.0 ? -u : u;
-  return a <= k ? 1.0 : k / a;
+  return k / std::max(std::abs(u), k);  // branchless: the sign of u is unpredictable
 }
 
 /// Huber loss ρ(u): u²/2 inside ±k, k(|u| − k/2) outside.

@@ -1,0 +1,1 @@
+radreg_unit_test(registration radreg_registration)
