@@ -10,49 +10,13 @@
 #include "common/recording.hpp"
 #include "common/scenario_file.hpp"
 #include "eval/score.hpp"
-#include "process.hpp"
+#include "harness.hpp"
 
 using namespace radreg;
+using namespace radreg::test;
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
-namespace {
-
-const std::string kBin = RADREG_BINARY_DIR;
-const std::string kSrc = RADREG_SOURCE_DIR;
-
-struct TestRun {
-  fs::path dir;
-  int domain;
-  std::string profiles = kSrc + "/config/fastdds-loopback.xml";
-
-  TestRun(const std::string& name, int dom) : domain(dom) {
-    dir = fs::path(::testing::TempDir()) / ("radreg-" + name + "-" + std::to_string(getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  std::string config(const std::string& radars_json, const std::string& extra = "") const {
-    const fs::path p = dir / "radregd.json";
-    std::ofstream(p) << "{ \"instance\": \"test\", \"dds\": { \"domain_id\": " << domain << ", \"profiles_file\": \""
-                     << profiles << "\" }, \"radars\": [" << radars_json << "],"
-                     << " \"input\": { \"time_reference\": \"data\" }, \"bias\": { \"recompute_interval_s\": 0.5,"
-                     << " \"min_new_pairs\": 200 }, \"status_period_s\": 0.2" << extra << " }";
-    return p.string();
-  }
-  std::vector<std::string> dds_args() const { return {"--domain", std::to_string(domain), "--profiles", profiles}; }
-};
-
-std::string radar_json(int id, double lat, double lon, double h, double scan) {
-  return "{ \"id\": " + std::to_string(id) + ", \"site\": { \"lat_deg\": " + std::to_string(lat) + ", \"lon_deg\": " +
-         std::to_string(lon) + ", \"height_m\": " + std::to_string(h) + " }, \"scan_period_s\": " + std::to_string(scan) + " }";
-}
-
-std::vector<std::string> cat(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
-
-}  // namespace
 
 TEST(EndToEnd, FilteredTracksForEveryRadarTrackAndBetterThanRaw) {
   TestRun run("e2e", 150);
@@ -61,12 +25,12 @@ TEST(EndToEnd, FilteredTracksForEveryRadarTrackAndBetterThanRaw) {
   const SimOutput sim = simulate_file(sc);
   const std::string cfg = run.config(radar_json(1, sc.radar.site.lat_deg, sc.radar.site.lon_deg, sc.radar.site.height_m, 4.0));
 
-  test::Process daemon({kBin + "/daemon/radregd", "--config", cfg}, (run.dir / "radregd.log").string());
+  Process daemon({kBin + "/daemon/radregd", "--config", cfg}, (run.dir / "radregd.log").string());
   ASSERT_TRUE(daemon.started());
   const std::string rec = (run.dir / "rec.jsonl").string();
-  test::Process recorder(cat({kBin + "/tools/radreg-record", "--out", rec, "--idle-exit", "3"}, run.dds_args()),
+  Process recorder(cat({kBin + "/tools/radreg-record", "--out", rec, "--idle-exit", "3"}, run.dds_args()),
                          (run.dir / "record.log").string());
-  test::Process player(cat({kBin + "/tools/radreg-sim", "--scenario", scenario, "--speed", "100", "--wait-readers", "1"},
+  Process player(cat({kBin + "/tools/radreg-sim", "--scenario", scenario, "--speed", "100", "--wait-readers", "1"},
                            run.dds_args()),
                        (run.dir / "sim.log").string());
   EXPECT_EQ(player.wait_exit(120s), 0) << "radreg-sim failed, see " << run.dir;
@@ -100,7 +64,7 @@ TEST(EndToEnd, BadConfigIsFatalAndNamesTheKey) {
   std::ofstream(p) << "{ \"radars\": [ { \"id\": 1, \"site\": { \"lat_deg\": 95, \"lon_deg\": 8, \"height_m\": 0 },"
                       " \"scan_period_s\": 4 } ] }";
   const std::string log = (run.dir / "out.log").string();
-  test::Process daemon({kBin + "/daemon/radregd", "--config", p.string()}, log);
+  Process daemon({kBin + "/daemon/radregd", "--config", p.string()}, log);
   EXPECT_EQ(daemon.wait_exit(10s), 1);
   std::ifstream in(log);
   const std::string text((std::istreambuf_iterator<char>(in)), {});

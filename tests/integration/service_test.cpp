@@ -1,0 +1,199 @@
+// radregd as a service: bad input over DDS, restart from state, a radar without ADS-B.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <filesystem>
+
+#include "common/scenario_file.hpp"
+#include "harness.hpp"
+#include "probe.hpp"
+#include "state.hpp"
+
+using namespace radreg;
+using namespace radreg::test;
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+namespace {
+double wall_now() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+RadarPlot plot(SensorId s, TrackNumber tn, double t, double r, double az, double el) {
+  RadarPlot p;
+  p.sensor = s;
+  p.has_track_number = true;
+  p.track_number = tn;
+  p.time = t;
+  p.polar = {r, az, el};
+  return p;
+}
+}  // namespace
+
+TEST(Service, BadSamplesAreCountedByReasonAndDropped) {
+  TestRun run("bad", 152);
+  const std::string cfg = run.config(radar_json(1, 47.482, 8.397, 866.0, 4.0), "", "wall");
+  Process daemon({kBin + "/daemon/radregd", "--config", cfg}, run.log("radregd"));
+  Probe probe(run.domain, run.profiles);
+  ASSERT_TRUE(probe.wait_daemon(10s));
+  const double now = wall_now();
+  const double nan = std::nan("");
+  probe.publish(plot(1, 1, now, nan, 10, 1));             // non_finite
+  probe.publish(plot(1, 1, now, -5000, 10, 1));           // range
+  probe.publish(plot(1, 1, now, 50000, 360.0, 1));        // azimuth
+  probe.publish(plot(1, 1, now, 50000, 400.0, 1));        // azimuth
+  probe.publish(plot(1, 1, now + 1e5, 50000, 10, 1));     // time_future
+  probe.publish(plot(1, 1, now - 1e5, 50000, 10, 1));     // time_past
+  probe.publish(plot(99, 1, now, 50000, 10, 1));          // unknown_sensor
+  RadarPlot untracked = plot(1, 1, now, 50000, 10, 1);
+  untracked.has_track_number = false;
+  probe.publish(untracked);                               // no_track_number
+  AdsbReport a;
+  a.icao24 = 0xabcdef;
+  a.time = now;
+  a.position = {nan, 8.0, 10000.0};
+  probe.publish(a);                                       // non_finite
+  a.position = {47.0, 8.0, 1e6};
+  probe.publish(a);                                       // position
+  probe.publish(plot(1, 1, now, 50000, 10, 1));           // good
+  ASSERT_TRUE(Probe::eventually([&] { return probe.counter("plot.received") == 9 && probe.counter("adsb.received") == 2; }, 10s))
+      << "status never showed the samples";
+  EXPECT_EQ(probe.counter("plot.rejected.non_finite"), 1u);
+  EXPECT_EQ(probe.counter("plot.rejected.range"), 1u);
+  EXPECT_EQ(probe.counter("plot.rejected.azimuth"), 2u);
+  EXPECT_EQ(probe.counter("plot.rejected.time_future"), 1u);
+  EXPECT_EQ(probe.counter("plot.rejected.time_past"), 1u);
+  EXPECT_EQ(probe.counter("plot.rejected.unknown_sensor"), 1u);
+  EXPECT_EQ(probe.counter("plot.rejected.no_track_number"), 1u);
+  EXPECT_EQ(probe.counter("plot.accepted"), 1u);
+  EXPECT_EQ(probe.counter("adsb.rejected.non_finite"), 1u);
+  EXPECT_EQ(probe.counter("adsb.rejected.position"), 1u);
+  EXPECT_EQ(probe.counter("track.published"), 1u);
+  ASSERT_TRUE(Probe::eventually([&] { return probe.tracks().size() == 1; }, 5s));
+  EXPECT_TRUE(daemon.running()) << "radregd died on bad input";
+  daemon.signal(SIGTERM);
+  EXPECT_EQ(daemon.wait_exit(20s), 0);
+  // the rejections were logged (rate-limited) with journald priority prefixes
+  std::ifstream in(run.log("radregd"));
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(text.find("<4>rejected plot of sensor 99: unknown_sensor"), std::string::npos) << text;
+  if (!HasFailure()) fs::remove_all(run.dir);
+}
+
+TEST(Service, RestartAfterSigkillRestoresTheBiasAndResumesQuickly) {
+  TestRun run("restart", 153);
+  const std::string scenario = std::string(RADREG_TEST_DATA) + "/scenarios/e2e-short.json";
+  const Scenario sc = load_scenario(scenario);
+  const fs::path state = run.dir / "state";
+  fs::create_directories(state);
+  const std::string cfg = run.config(radar_json(1, sc.radar.site.lat_deg, sc.radar.site.lon_deg, sc.radar.site.height_m, 4.0),
+                                     ", \"state_dir\": \"" + state.string() + "\"");
+  std::uint32_t version_before = 0;
+  // one DDS participant for the whole test (a second participant created later in the same
+  // process does not discover the peers with the unicast-only loopback profile)
+  Probe probe(run.domain, run.profiles);
+  {
+    Process daemon({kBin + "/daemon/radregd", "--config", cfg}, run.log("radregd1"));
+    Process player(cat({kBin + "/tools/radreg-sim", "--scenario", scenario, "--speed", "100"}, run.dds_args()), run.log("sim"));
+    ASSERT_TRUE(Probe::eventually([&] { return probe.biases().size() >= 3; }, 60s)) << "no bias estimates";
+    version_before = probe.biases().back().version;
+    ASSERT_TRUE(Probe::eventually([&] { return fs::exists(state_file(state.string())); }, 5s));
+    daemon.signal(SIGKILL);
+    daemon.wait_exit(5s);
+    player.signal(SIGTERM);
+    player.wait_exit(10s);
+  }
+  const LoadedState saved = load_state(state.string(), {RadarConfig{1, "", sc.radar.site, 4.0, {}}});
+  ASSERT_EQ(saved.entries.size(), 1u);
+  const std::uint32_t saved_version = saved.entries.at(1).estimate.version;
+  EXPECT_GE(saved_version, 1u);
+  EXPECT_LE(saved_version, version_before + 1);
+
+  probe.clear();
+  const auto t0 = std::chrono::steady_clock::now();
+  Process daemon({kBin + "/daemon/radregd", "--config", cfg}, run.log("radregd2"));
+  // plots keep coming, one scan of 30 targets every 4 s, as from a live radar
+  const SimOutput sim = simulate_file(sc);
+  std::size_t i = 0;
+  bool resumed = false;
+  double resume_s = 0;
+  while (std::chrono::steady_clock::now() - t0 < 8s && !resumed) {
+    probe.publish(sim.plots[i++ % sim.plots.size()].plot);
+    std::this_thread::sleep_for(5ms);
+    resumed = !probe.tracks().empty();
+    resume_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  ASSERT_TRUE(resumed) << "no FilteredTrack after the restart";
+  EXPECT_LT(resume_s, sc.radar.scan_period_s) << "publication resumed after " << resume_s << " s";
+  std::cout << "publication resumed " << resume_s << " s after the restart\n";
+  // the restored bias is the one saved, and it is applied and re-published
+  EXPECT_EQ(probe.tracks().front().bias_version, saved_version);
+  ASSERT_TRUE(Probe::eventually([&] { return !probe.biases().empty(); }, 5s));
+  EXPECT_EQ(probe.biases().front().version, saved_version);
+  ASSERT_TRUE(Probe::eventually([&] { return probe.has_status(); }, 5s));
+  EXPECT_EQ(probe.counter("state.restored"), 1u);
+  daemon.signal(SIGTERM);
+  EXPECT_EQ(daemon.wait_exit(20s), 0);
+  if (!HasFailure()) fs::remove_all(run.dir);
+}
+
+TEST(Service, ARadarWithoutAdsbKeepsItsBiasAndSaysSo) {
+  TestRun run("noadsb", 154);
+  const std::string scenario = std::string(RADREG_TEST_DATA) + "/scenarios/e2e-short.json";
+  const Scenario sc = load_scenario(scenario);
+  const fs::path state = run.dir / "state";
+  fs::create_directories(state);
+  // radar 2 (another site) has a good bias from an earlier run, but sees no ADS-B traffic now
+  const Geodetic site2{46.428, 6.1, 1677.0};
+  SavedBias b2;
+  b2.site = site2;
+  b2.noise = {40, 0.1, 0.15};
+  b2.estimate.sensor = 2;
+  b2.estimate.version = 5;
+  b2.estimate.method = "earlier-run";
+  b2.estimate.computed = sc.traffic.start_unix_s - 100;
+  b2.estimate.bias.model = BiasModel::kPolar;
+  b2.estimate.bias.polar = {45.0, 1.0, 0.16, 0.21, 0.0};
+  save_state(state.string(), {{2, b2}});
+  const std::string cfg = run.config(radar_json(1, sc.radar.site.lat_deg, sc.radar.site.lon_deg, sc.radar.site.height_m, 4.0) +
+                                         ", " + radar_json(2, site2.lat_deg, site2.lon_deg, site2.height_m, 6.0),
+                                     ", \"state_dir\": \"" + state.string() + "\"");
+  Process daemon({kBin + "/daemon/radregd", "--config", cfg}, run.log("radregd"));
+  Probe probe(run.domain, run.profiles);
+  Process player(cat({kBin + "/tools/radreg-sim", "--scenario", scenario, "--speed", "100"}, run.dds_args()), run.log("sim"));
+  // radar 2 tracks two targets far from every ADS-B flight of the scenario
+  std::thread radar2([&] {
+    for (int k = 0; k < 60; ++k) {
+      const double t = sc.traffic.start_unix_s + 6.0 * k;
+      probe.publish(plot(2, 1, t, 60000 + 50 * k, 200.0, 3.0));
+      probe.publish(plot(2, 2, t, 90000 - 60 * k, 250.0, 2.0));
+      std::this_thread::sleep_for(60ms);
+    }
+  });
+  EXPECT_EQ(player.wait_exit(60s), 0);
+  radar2.join();
+  auto sensor = [&](SensorId id) {
+    const msg::DaemonStatus st = probe.status();
+    for (const auto& s : st.sensors())
+      if (s.sensor_id() == id) return s;
+    return msg::SensorStatus{};
+  };
+  ASSERT_TRUE(Probe::eventually([&] { return sensor(1).bias_version() > 0 && sensor(2).tracks() == 2; }, 10s))
+      << "radar 1 bias v" << sensor(1).bias_version() << ", radar 2 tracks " << sensor(2).tracks() << ", plots accepted "
+      << probe.counter("plot.accepted") << ", rejected past " << probe.counter("plot.rejected.time_past");
+  const msg::SensorStatus s1 = sensor(1), s2 = sensor(2);
+  EXPECT_TRUE(s1.adsb_traffic());
+  EXPECT_GT(s1.associated_tracks(), 20u);
+  EXPECT_FALSE(s2.adsb_traffic()) << "radar 2 has no associated ADS-B and must say so";
+  EXPECT_EQ(s2.associated_tracks(), 0u);
+  EXPECT_EQ(s2.bias_version(), 5u) << "radar 2 must keep its last good bias";
+  EXPECT_GT(s2.bias_age_s(), 100.0);
+  // its filtered tracks use that bias
+  bool used = false;
+  for (const auto& t : probe.tracks()) used |= t.sensor == 2 && t.bias_version == 5;
+  EXPECT_TRUE(used);
+  daemon.signal(SIGTERM);
+  EXPECT_EQ(daemon.wait_exit(20s), 0);
+  if (!HasFailure()) fs::remove_all(run.dir);
+}
