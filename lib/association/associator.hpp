@@ -63,7 +63,13 @@ struct AssociatorConfig {
   GateConfig gate;        ///< scan period, height limits, horizontal radius
   ClusterConfig cluster;  ///< clustering metric and K-Medoids options
   TmpConfig tmp;          ///< threshold (0.85), window, min votes, denominator
-  AdsbHistoryConfig adsb; ///< ADS-B retention and spline rules for the sync
+  /// ADS-B kept for the sync (a minute is plenty: a plot waits at most a few scans) and the
+  /// spline rules. Raised automatically if shorter than the longest a plot can wait.
+  AdsbHistoryConfig adsb = [] {
+    AdsbHistoryConfig c;
+    c.retention_s = 60.0;
+    return c;
+  }();
   double adsb_lateness_s = 1.0;  ///< wait for ADS-B up to T + scan_period + this before gating
   double max_wait_s = 10.0;      ///< ... but no longer than radar time T + scan_period + this
   double track_timeout_s = 60.0; ///< a track not seen for this long is dropped

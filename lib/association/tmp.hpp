@@ -74,8 +74,9 @@ class TrackMatchWindow {
  public:
   explicit TrackMatchWindow(const TmpConfig& config = {});
 
-  /// Adds the vote of the track's plot at time t (times non-decreasing per track; an older time
-  /// is accepted but only trims nothing) and drops entries that left the window.
+  /// Adds the vote of the track's plot at time t and drops the entries that left the window
+  /// (time <= newest - window_s) or exceed the ring capacity. Times are expected in order; a plot
+  /// older than the newest is still counted (and leaves the window by the newest's clock).
   void add(Time t, const Vote& v);
 
   struct Best {

@@ -319,8 +319,8 @@ TEST(Associator, StateMemoryAndBookkeeping) {
   EXPECT_GT(st.clusterings, 400u);  // G and H share every gate
   // Gate points: 14 flights x 1 Hz x (gate span 2 x 4 s + waiting <= ~10 s).
   EXPECT_LT(max_gate, 14u * 20u);
-  // ADS-B history: 14 flights x 1 Hz x retention (300 s) at most.
-  EXPECT_LE(max_adsb, 14u * 302u);
+  // ADS-B history: 14 flights x 1 Hz x retention (60 s) at most.
+  EXPECT_LE(max_adsb, 14u * 62u);
   const auto states = a.states();
   ASSERT_EQ(states.size(), 18u);
   for (const auto& s : states) {
