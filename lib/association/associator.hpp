@@ -39,8 +39,9 @@
 // ignored. One Associator serves one radar: track numbers are taken as unique within it.
 //
 // Cost per plot: one grid query (2 x 2 cells), one K-Medoids on ~10-30 points when two or more
-// flights share the gate, O(1) window update, one local spline for the pair. No pass over the
-// window or over all tracks per scan (the timeout sweep runs once per scan period).
+// flights share the gate, O(1) window update, one local spline for the pair. Nothing passes
+// over the TMP windows; the one per-scan loop is the timeout sweep over the live tracks.
+// Measured (tests/bench/association_bench.cpp): ~0.6-0.9 ms CPU per scan at 500 targets.
 // Memory: ADS-B history (retention_s), gate points (a few scan periods), one ring buffer of at
 // most tmp.max_plots entries per live track, the pending plots, and the undrained pairs.
 #pragma once
