@@ -4,5 +4,5 @@ target_link_libraries(test_integration PRIVATE radreg_tools_common radreg_eval r
                       GTest::gtest GTest::gtest_main radreg_warnings)
 target_compile_definitions(test_integration PRIVATE
   RADREG_TEST_DATA="${RADREG_TEST_DATA}" RADREG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RADREG_BINARY_DIR="${PROJECT_BINARY_DIR}")
-add_dependencies(test_integration radregd radreg-sim radreg-record)
+add_dependencies(test_integration radregd radreg-sim radreg-record radreg-mon)
 gtest_discover_tests(test_integration DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT SKIP_DEFAULT_XML_FILE=1)

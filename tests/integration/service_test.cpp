@@ -6,6 +6,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "common/scenario_file.hpp"
 #include "harness.hpp"
 #include "probe.hpp"
@@ -72,6 +74,20 @@ TEST(Service, BadSamplesAreCountedByReasonAndDropped) {
   EXPECT_EQ(probe.counter("track.published"), 1u);
   ASSERT_TRUE(Probe::eventually([&] { return probe.tracks().size() == 1; }, 5s));
   EXPECT_TRUE(daemon.running()) << "radregd died on bad input";
+  // radreg-mon sees the live daemon and reports the same counters
+  Process mon(cat({kBin + "/tools/radreg-mon", "--once", "--json", "--timeout", "10"}, run.dds_args()), run.log("mon"));
+  ASSERT_EQ(mon.wait_exit(20s), 0);
+  {
+    std::ifstream mi(run.log("mon"));
+    std::string text((std::istreambuf_iterator<char>(mi)), {});
+    text = text.substr(std::min(text.find('{'), text.size()));
+    const auto j = nlohmann::json::parse(text);
+    ASSERT_EQ(j["instances"].size(), 1u);
+    EXPECT_EQ(j["instances"][0]["instance"], "test");
+    EXPECT_EQ(j["instances"][0]["counters"]["plot.rejected.azimuth"], 2);
+    EXPECT_EQ(j["instances"][0]["sensors"][0]["sensor"], 1);
+    EXPECT_EQ(j["instances"][0]["sensors"][0]["tracks"], 1);
+  }
   daemon.signal(SIGTERM);
   EXPECT_EQ(daemon.wait_exit(20s), 0);
   // the rejections were logged (rate-limited) with journald priority prefixes
