@@ -195,9 +195,10 @@ GeneticResult genetic_select(std::span<const RigidBias> candidates, const RigidF
     }
   }
   const std::size_t bi = best_of();
-  res.best = decode(pop[bi]);
   res.best_fitness = fit[bi];
   res.nearest_candidate = nearest(pop[bi]);
+  // Set-only: the candidate itself (not its genome round trip through exp/log).
+  res.best = cfg.search_neighbourhood ? decode(pop[bi]) : candidates[res.nearest_candidate];
   return res;
 }
 
