@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <set>
 #include <utility>
@@ -12,11 +13,12 @@
 
 namespace radreg {
 
-double holdout_score(std::span<const MatchedPair> pairs, const Bias& bias, const Prior& prior,
+double holdout_score(const PairSubset& pairs, const Bias& bias, const Prior& prior,
                      double huber_k) {
   if (pairs.empty()) return std::numeric_limits<double>::infinity();
   double s = 0.0;
-  for (const MatchedPair& p : pairs) {
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const MatchedPair& p = pairs[i];
     const double d = corrected_residual_enu(p, bias).norm() /
                      nominal_axis_sigma_m(prior, p.radar.range_m, p.radar.elevation_deg);
     s += huber_loss(d, huber_k);
@@ -66,10 +68,11 @@ ModelChoice choose_model(std::span<const MatchedPair> pairs, const ModelChoiceCo
     for (std::size_t i = 0; i < pairs.size(); ++i) held[i] = pairs[i].time > cut ? 1 : 0;
   }
 
-  std::vector<MatchedPair> train, test;
-  train.reserve(pairs.size());
-  test.reserve(pairs.size());
-  for (std::size_t i = 0; i < pairs.size(); ++i) (held[i] ? test : train).push_back(pairs[i]);
+  std::vector<std::uint32_t> train_idx, test_idx;
+  train_idx.reserve(pairs.size());
+  for (std::size_t i = 0; i < pairs.size(); ++i)
+    (held[i] ? test_idx : train_idx).push_back(static_cast<std::uint32_t>(i));
+  const PairSubset train(pairs, train_idx), test(pairs, test_idx);
   out.train_pairs = train.size();
   out.heldout_pairs = test.size();
 
@@ -79,13 +82,16 @@ ModelChoice choose_model(std::span<const MatchedPair> pairs, const ModelChoiceCo
     for (const TrackCandidate& c : out.all_candidates)
       if (train_keys.count({c.track_number, c.icao24})) train_cand.push_back(c);
   } else {
-    const std::vector<TrackCloud> tc = group_by_track(train, rcfg.min_track_points);
+    std::vector<MatchedPair> train_copy;  // grouping needs contiguous pairs (one track: small)
+    train_copy.reserve(train.size());
+    for (std::size_t i = 0; i < train.size(); ++i) train_copy.push_back(train[i]);
+    const std::vector<TrackCloud> tc = group_by_track(train_copy, rcfg.min_track_points);
     train_cand = rigid_candidates(tc, rcfg, prior);
     std::set<std::pair<TrackNumber, Icao24>> keys;
-    for (const TrackCloud& c : tc) keys.insert({c.track_number, c.icao24});
+    for (const MatchedPair& p : train_copy) keys.insert({p.track_number, p.icao24});
     out.train_tracks = keys.size();
     std::set<std::pair<TrackNumber, Icao24>> hk;
-    for (const MatchedPair& p : test) hk.insert({p.track_number, p.icao24});
+    for (std::size_t i = 0; i < test.size(); ++i) hk.insert({test[i].track_number, test[i].icao24});
     out.heldout_tracks = hk.size();
   }
 

@@ -17,6 +17,7 @@
 #include <span>
 #include <vector>
 
+#include "registration/pair_subset.hpp"
 #include "registration/polar_estimator.hpp"
 #include "registration/prior.hpp"
 #include "registration/rigid_estimator.hpp"
@@ -57,7 +58,7 @@ struct ModelChoice {
 };
 
 /// The score above of `bias` on `pairs`.
-double holdout_score(std::span<const MatchedPair> pairs, const Bias& bias, const Prior& prior,
+double holdout_score(const PairSubset& pairs, const Bias& bias, const Prior& prior,
                      double huber_k);
 
 ModelChoice choose_model(std::span<const MatchedPair> pairs, const ModelChoiceConfig& config,

@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <vector>
 
@@ -28,9 +29,8 @@ using Free = std::array<bool, kPolarParams>;
 // Δt has moved from it by enough that the neglected second-order term could matter
 // (|Δt − Δt_ref|·|v|/r > 1e-4: below 1e-8 rad and 1 mm).
 struct PairData {
-  Vec3 a, v;
-  double mr, maz, mel;  // measured range (m), azimuth and elevation (rad)
-  double r, eaz, eel;   // reference range; wrap(maz − az_ref), mel − el_ref
+  double mr;            // measured range (m)
+  double r, eaz, eel;   // reference range; wrap(measured az − az_ref), measured el − el_ref (rad)
   double dr, daz, del;  // d(range, az, el)/dΔt at the reference
 };
 
@@ -40,19 +40,21 @@ double wrap_pi(double x) {
   return x - kPi;
 }
 
-void relinearise(PairData& d, double dt) {
-  const Vec3 p = d.a - dt * d.v;
+void relinearise(const MatchedPair& m, PairData& d, double dt) {
+  const Vec3& v = m.adsb_vel_enu_mps;
+  const Vec3 p = m.adsb_enu_m - dt * v;
   const double h2 = p.x() * p.x() + p.y() * p.y();
   const double h = std::sqrt(h2);
   const double r2 = h2 + p.z() * p.z();
   const double r = std::sqrt(r2);
+  d.mr = m.radar.range_m;
   d.r = r;
-  d.eaz = wrap_pi(d.maz - std::atan2(p.x(), p.y()));
-  d.eel = d.mel - std::atan2(p.z(), h);
-  d.dr = -p.dot(d.v) / r;
-  d.daz = -(p.y() * d.v.x() - p.x() * d.v.y()) / h2;
-  d.del = -((-p.z() * p.x() / (r2 * h)) * d.v.x() + (-p.z() * p.y() / (r2 * h)) * d.v.y() +
-            (h / r2) * d.v.z());
+  d.eaz = wrap_pi(m.radar.azimuth_deg * kDeg - std::atan2(p.x(), p.y()));
+  d.eel = m.radar.elevation_deg * kDeg - std::atan2(p.z(), h);
+  d.dr = -p.dot(v) / r;
+  d.daz = -(p.y() * v.x() - p.x() * v.y()) / h2;
+  d.del = -((-p.z() * p.x() / (r2 * h)) * v.x() + (-p.z() * p.y() / (r2 * h)) * v.y() +
+            (h / r2) * v.z());
 }
 
 // Internal parameter vector: (r₀ m, g, α₀ rad, ε₀ rad, Δt s).
@@ -162,13 +164,16 @@ namespace {
 
 // The data of one fit with its Δt linearisation reference.
 struct Problem {
-  std::vector<PairData> data;
+  const PairSubset* pairs = nullptr;
+  std::vector<std::uint32_t> index;  // the pairs of this problem, indices into *pairs
+  std::vector<PairData> data;        // their linearisation, same order
   double dt_ref = 0.0;
   double kappa = 0.0;  // max |v|/r: how fast the model moves with Δt
 
   void relinearise_at(double dt) {
     dt_ref = dt;
-    for (PairData& d : data) relinearise(d, dt_ref);
+    data.resize(index.size());
+    for (std::size_t k = 0; k < index.size(); ++k) relinearise((*pairs)[index[k]], data[k], dt_ref);
   }
   void maybe_relinearise(double dt) {
     if (std::abs(dt - dt_ref) * kappa > 1e-4) relinearise_at(dt);
@@ -177,7 +182,7 @@ struct Problem {
 
 }  // namespace
 
-PolarFit estimate_polar_bias(std::span<const MatchedPair> pairs, const Prior& prior,
+PolarFit estimate_polar_bias(const PairSubset& pairs, const Prior& prior,
                              const PolarEstimatorConfig& cfg) {
   PolarFit fit;
   const std::size_t n_all = pairs.size();
@@ -201,22 +206,20 @@ PolarFit estimate_polar_bias(std::span<const MatchedPair> pairs, const Prior& pr
   for (int j = 0; j < kPolarParams; ++j)
     if (!free[static_cast<std::size_t>(j)]) th[j] = prior_mean[j];
 
-  // All pairs, and a strided subsample for the coarse stage.
+  // All pairs (or a strided subsample of max_pairs), and a strided subsample of those for the
+  // coarse stage.
   Problem full, coarse;
-  full.data.resize(n);
+  full.pairs = coarse.pairs = &pairs;
+  full.index.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    const MatchedPair& p = pairs[k * n_all / n];
-    PairData& d = full.data[k];
-    d.a = p.adsb_enu_m;
-    d.v = p.adsb_vel_enu_mps;
-    d.mr = p.radar.range_m;
-    d.maz = p.radar.azimuth_deg * kDeg;
-    d.mel = p.radar.elevation_deg * kDeg;
-    full.kappa = std::max(full.kappa, d.v.norm() / std::max(d.a.norm(), 1.0));
+    const auto i = static_cast<std::uint32_t>(k * n_all / n);
+    full.index[k] = i;
+    const MatchedPair& p = pairs[i];
+    full.kappa = std::max(full.kappa, p.adsb_vel_enu_mps.norm() / std::max(p.adsb_enu_m.norm(), 1.0));
   }
   const std::size_t n_coarse = std::min<std::size_t>(n, kCoarsePairs);
-  coarse.data.resize(n_coarse);
-  for (std::size_t k = 0; k < n_coarse; ++k) coarse.data[k] = full.data[k * n / n_coarse];
+  coarse.index.resize(n_coarse);
+  for (std::size_t k = 0; k < n_coarse; ++k) coarse.index[k] = full.index[k * n / n_coarse];
   coarse.kappa = full.kappa;
   coarse.relinearise_at(th[4]);
   const double coarse_gain = static_cast<double>(n) / static_cast<double>(n_coarse);

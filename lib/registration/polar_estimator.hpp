@@ -34,6 +34,7 @@
 #include <optional>
 #include <span>
 
+#include "registration/pair_subset.hpp"
 #include "registration/prior.hpp"
 #include "types/bias.hpp"
 #include "types/pairs.hpp"
@@ -82,7 +83,7 @@ struct PolarFit {
   std::size_t pairs_used = 0;
 };
 
-PolarFit estimate_polar_bias(std::span<const MatchedPair> pairs, const Prior& prior,
+PolarFit estimate_polar_bias(const PairSubset& pairs, const Prior& prior,
                              const PolarEstimatorConfig& config = {});
 
 /// Predicted radar measurement of one pair under `bias` (the model above, noise-free), with

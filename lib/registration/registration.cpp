@@ -1,5 +1,6 @@
 #include "registration/registration.hpp"
 
+#include <cstdint>
 #include <set>
 #include <vector>
 #include <utility>
@@ -15,11 +16,12 @@ BiasReport estimate_bias(std::span<const MatchedPair> pairs, const RegistrationC
     for (const MatchedPair& p : pairs) keys.insert({p.track_number, p.icao24});
     rep.tracks_used = keys.size();
   }
-  std::vector<MatchedPair> stats_pairs;
+  std::vector<std::uint32_t> stats_idx;
   const std::size_t ns = (cfg.max_stats_pairs == 0 || cfg.max_stats_pairs >= pairs.size())
                              ? pairs.size() : cfg.max_stats_pairs;
-  stats_pairs.reserve(ns);
-  for (std::size_t k = 0; k < ns; ++k) stats_pairs.push_back(pairs[k * pairs.size() / ns]);
+  stats_idx.reserve(ns);
+  for (std::size_t k = 0; k < ns; ++k) stats_idx.push_back(static_cast<std::uint32_t>(k * pairs.size() / ns));
+  const PairSubset stats_pairs(pairs, stats_idx);
   rep.before = residual_stats(stats_pairs, Bias{});
   if (pairs.size() < cfg.min_pairs) {
     rep.after = rep.before;

@@ -12,12 +12,13 @@ Vec3 corrected_residual_enu(const MatchedPair& p, const Bias& bias) {
   return polar_to_enu(c.polar) - truth;
 }
 
-ResidualStats residual_stats(std::span<const MatchedPair> pairs, const Bias& bias) {
+ResidualStats residual_stats(const PairSubset& pairs, const Bias& bias) {
   ResidualStats s;
   s.pairs = pairs.size();
   if (pairs.empty()) return s;
   double ss = 0.0;
-  for (const MatchedPair& p : pairs) {
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const MatchedPair& p = pairs[i];
     const Corrected c = correct(bias, p.time, p.radar);
     const Vec3 truth = p.adsb_enu_m + (c.time - p.time) * p.adsb_vel_enu_mps;
     const Polar t = enu_to_polar(truth);

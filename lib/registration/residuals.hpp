@@ -7,6 +7,7 @@
 #include <span>
 
 #include "geo/frames.hpp"
+#include "registration/pair_subset.hpp"
 #include "types/bias.hpp"
 #include "types/pairs.hpp"
 
@@ -26,6 +27,6 @@ struct ResidualStats {
 /// ENU residual (m) of one pair: corrected radar position − ADS-B at the corrected time.
 Vec3 corrected_residual_enu(const MatchedPair& pair, const Bias& bias);
 
-ResidualStats residual_stats(std::span<const MatchedPair> pairs, const Bias& bias);
+ResidualStats residual_stats(const PairSubset& pairs, const Bias& bias);
 
 }  // namespace radreg

@@ -3,8 +3,11 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
+#include <vector>
 
+#include "registration/pair_subset.hpp"
 #include "registration/random.hpp"
 #include "registration/rigid_fit.hpp"
 #include "registration/robust.hpp"
@@ -120,27 +123,28 @@ std::vector<TrackCandidate> rigid_candidates(std::span<const TrackCloud> clouds,
 
 namespace {
 
-// Huber ML refit from `start` (unless cfg.refine is false) and the covariance/CRLB at the result.
-void refine_and_covariance(std::span<const Vec3> meas, std::span<const Vec3> adsb,
+// Huber ML refit from `start` (unless cfg.refine is false) and the covariance/CRLB at the
+// result. meas[i] = polar_to_enu(pairs[i].radar).
+void refine_and_covariance(const PairSubset& pairs, std::span<const Vec3> meas,
                            const RigidBias& start, const RigidEstimatorConfig& cfg, RigidFit& fit) {
   const std::size_t n = meas.size();
   // Huber-weighted Gauss–Newton: meas ≈ R·adsb + t + N(0, diag σ²), σ per ENU axis from the
-  // residuals. Coarse to fine: iterate on a strided subsample of ≤ kCoarsePairs pairs, then on
-  // all pairs from there (typically 1–2 iterations).
+  // residuals (1.4826·MAD). Coarse to fine: iterate on a strided subsample of ≤ kCoarsePairs
+  // pairs, then on all pairs from there (typically 1–3 iterations).
   Mat3 rot = start.rotation;
   Vec3 tr = start.translation_m;
   std::vector<double> scratch, sx, sy, sz;
   Vec3 sigma = Vec3::Ones();
-  // σ per axis = 1.4826·MAD of the residuals of ≤ max_sub strided pairs of (m, a) at (rot, tr).
-  auto estimate_sigma = [&](std::span<const Vec3> m, std::span<const Vec3> a, std::size_t max_sub) {
-    const std::size_t np = m.size();
+  // σ per axis from ≤ max_sub strided pairs of `idx` at (rot, tr).
+  auto estimate_sigma = [&](std::span<const std::uint32_t> idx, std::size_t max_sub) {
+    const std::size_t np = idx.size();
     const std::size_t ms = std::min(np, max_sub);
     sx.resize(ms);
     sy.resize(ms);
     sz.resize(ms);
     for (std::size_t k = 0; k < ms; ++k) {
-      const std::size_t i = k * np / ms;
-      const Vec3 e = m[i] - rot * a[i] - tr;
+      const std::size_t i = idx[k * np / ms];
+      const Vec3 e = meas[i] - rot * pairs[i].adsb_enu_m - tr;
       sx[k] = e.x();
       sy[k] = e.y();
       sz[k] = e.z();
@@ -148,17 +152,23 @@ void refine_and_covariance(std::span<const Vec3> meas, std::span<const Vec3> ads
     sigma = Vec3(mad_sigma(sx, scratch), mad_sigma(sy, scratch), mad_sigma(sz, scratch))
                 .cwiseMax(Vec3::Constant(1e-3));
   };
+  std::vector<std::uint32_t> all(n), coarse;
+  for (std::size_t i = 0; i < n; ++i) all[i] = static_cast<std::uint32_t>(i);
+  const std::size_t nc = std::min(n, kCoarsePairs);
+  coarse.reserve(nc);
+  for (std::size_t k = 0; k < nc; ++k) coarse.push_back(static_cast<std::uint32_t>(k * n / nc));
+
   Vec3 c = Vec3::Zero();  // rotation centre of the updates (any point; the centroid conditions best)
-  for (std::size_t i = 0; i < n; ++i) c += rot * adsb[i];
+  for (std::size_t i = 0; i < n; ++i) c += rot * pairs[i].adsb_enu_m;
   c /= static_cast<double>(n);
-  auto irls = [&](std::span<const Vec3> m, std::span<const Vec3> a, int max_it, double tol) {
+  auto irls = [&](std::span<const std::uint32_t> idx, int max_it, double tol) {
     for (int it = 0; it < max_it; ++it) {
-      estimate_sigma(m, a, kScalePairs);
+      estimate_sigma(idx, kScalePairs);
       Normal6 ne;
       const Vec3 inv_s2 = sigma.cwiseAbs2().cwiseInverse();
-      for (std::size_t i = 0; i < m.size(); ++i) {
-        const Vec3 q = rot * a[i];
-        const Vec3 e = m[i] - q - tr;
+      for (std::uint32_t i : idx) {
+        const Vec3 q = rot * pairs[i].adsb_enu_m;
+        const Vec3 e = meas[i] - q - tr;
         const Vec3 w(huber_weight(e.x() / sigma.x(), cfg.huber_k) * inv_s2.x(),
                      huber_weight(e.y() / sigma.y(), cfg.huber_k) * inv_s2.y(),
                      huber_weight(e.z() / sigma.z(), cfg.huber_k) * inv_s2.z());
@@ -178,25 +188,17 @@ void refine_and_covariance(std::span<const Vec3> meas, std::span<const Vec3> ads
     }
   };
   if (cfg.refine) {
-    const std::size_t nc = std::min(n, kCoarsePairs);
-    if (nc < n) {
-      std::vector<Vec3> mc(nc), ac(nc);
-      for (std::size_t k = 0; k < nc; ++k) {
-        mc[k] = meas[k * n / nc];
-        ac[k] = adsb[k * n / nc];
-      }
-      irls(mc, ac, cfg.refine_iterations, 0.2);
-    }
-    irls(meas, adsb, cfg.refine_iterations, 0.05);
+    if (nc < n) irls(coarse, cfg.refine_iterations, 0.2);
+    irls(all, cfg.refine_iterations, 0.05);
   }
 
-  estimate_sigma(meas, adsb, kFinalScalePairs);
+  estimate_sigma(all, kFinalScalePairs);
   // Covariance (Huber sandwich) and CRLB at the estimate, centred parameters, then shifted to
   // the origin: δt = δt' + [c]× δω.
   Normal6 na, nb, nf;
   const Vec3 inv_s2 = sigma.cwiseAbs2().cwiseInverse();
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 q = rot * adsb[i];
+    const Vec3 q = rot * pairs[i].adsb_enu_m;
     const Vec3 e = meas[i] - q - tr;
     const Vec3 d = q - c;
     Vec3 dpsi, psi2;
@@ -226,67 +228,85 @@ void refine_and_covariance(std::span<const Vec3> meas, std::span<const Vec3> ads
   fit.valid = std::isfinite(fit.covariance.trace());
 }
 
+// The strided subsample of ≤ max_pairs pairs (0: all) as indices into `pairs`.
+std::vector<std::uint32_t> strided(std::size_t n, std::size_t max_pairs) {
+  const std::size_t m = (max_pairs == 0 || max_pairs >= n) ? n : max_pairs;
+  std::vector<std::uint32_t> idx(m);
+  for (std::size_t k = 0; k < m; ++k) idx[k] = static_cast<std::uint32_t>(k * n / m);
+  return idx;
+}
+
+std::vector<Vec3> measured_enu(const PairSubset& pairs) {
+  std::vector<Vec3> m;
+  m.reserve(pairs.size());
+  for (std::size_t i = 0; i < pairs.size(); ++i) m.push_back(polar_to_enu(pairs[i].radar));
+  return m;
+}
+
 }  // namespace
 
-RigidFit fit_rigid_bias(std::span<const MatchedPair> pairs,
-                        std::span<const TrackCandidate> candidates,
+RigidFit fit_rigid_bias(const PairSubset& all_pairs, std::span<const TrackCandidate> candidates,
                         const RigidEstimatorConfig& cfg, const Prior& prior) {
   RigidFit fit;
   fit.candidates.assign(candidates.begin(), candidates.end());
   fit.tracks_used = candidates.size();
-  if (candidates.empty() || pairs.size() < 6) return fit;
+  if (candidates.empty() || all_pairs.size() < 6) return fit;
 
-  // Pair data for the GA fitness and the refit.
-  const std::size_t n_all = pairs.size();
-  const std::size_t n = (cfg.max_refine_pairs == 0 || cfg.max_refine_pairs >= n_all)
-                            ? n_all : cfg.max_refine_pairs;
-  std::vector<Vec3> meas(n), adsb(n);
-  std::vector<double> sig(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const MatchedPair& p = pairs[k * n_all / n];
-    meas[k] = polar_to_enu(p.radar);
-    adsb[k] = p.adsb_enu_m;
-    sig[k] = nominal_axis_sigma_m(prior, p.radar.range_m, p.radar.elevation_deg);
+  // The pairs used (a strided subsample if max_refine_pairs is set), as a view of the source.
+  std::vector<std::uint32_t> use;
+  for (std::uint32_t k : strided(all_pairs.size(), cfg.max_refine_pairs))
+    use.push_back(static_cast<std::uint32_t>(all_pairs.source_index(k)));
+  const PairSubset pairs(all_pairs.source(), use);
+  fit.pairs_used = pairs.size();
+
+  // GA fitness on ≤ fitness_max_pairs strided pairs.
+  std::vector<Vec3> fm, fa;
+  std::vector<double> fs;
+  for (std::uint32_t k : strided(pairs.size(), cfg.fitness_max_pairs)) {
+    const MatchedPair& p = pairs[k];
+    fm.push_back(polar_to_enu(p.radar));
+    fa.push_back(p.adsb_enu_m);
+    fs.push_back(nominal_axis_sigma_m(prior, p.radar.range_m, p.radar.elevation_deg));
   }
-  fit.pairs_used = n;
-
   std::vector<RigidBias> cand;
   cand.reserve(candidates.size());
   for (const TrackCandidate& c : candidates) cand.push_back(c.bias);
-  const RigidFitness fitness(meas, adsb, sig, cfg.fitness_cap_sigmas, cfg.fitness_max_pairs);
+  const RigidFitness fitness(fm, fa, fs, cfg.fitness_cap_sigmas, 0);
   const GeneticResult ga = genetic_select(cand, fitness, cfg.genetic);
   fit.ga_bias = ga.best;
   fit.ga_fitness = ga.best_fitness;
   fit.ga_nearest_candidate = ga.nearest_candidate;
   fit.ga_generations = ga.generations;
 
-  refine_and_covariance(meas, adsb, ga.best, cfg, fit);
+  refine_and_covariance(pairs, measured_enu(pairs), ga.best, cfg, fit);
   return fit;
 }
 
-RigidFit refit_rigid_bias(std::span<const MatchedPair> pairs, const RigidFit& start,
+RigidFit refit_rigid_bias(const PairSubset& all_pairs, const RigidFit& start,
                           const RigidEstimatorConfig& cfg) {
   RigidFit fit = start;
   fit.valid = false;
   fit.refine_iterations = 0;
-  if (pairs.size() < 6) return fit;
-  const std::size_t n_all = pairs.size();
-  const std::size_t n = (cfg.max_refine_pairs == 0 || cfg.max_refine_pairs >= n_all)
-                            ? n_all : cfg.max_refine_pairs;
-  std::vector<Vec3> meas(n), adsb(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const MatchedPair& p = pairs[k * n_all / n];
-    meas[k] = polar_to_enu(p.radar);
-    adsb[k] = p.adsb_enu_m;
-  }
-  fit.pairs_used = n;
-  refine_and_covariance(meas, adsb, start.bias, cfg, fit);
+  if (all_pairs.size() < 6) return fit;
+  std::vector<std::uint32_t> use;
+  for (std::uint32_t k : strided(all_pairs.size(), cfg.max_refine_pairs))
+    use.push_back(static_cast<std::uint32_t>(all_pairs.source_index(k)));
+  const PairSubset pairs(all_pairs.source(), use);
+  fit.pairs_used = pairs.size();
+  refine_and_covariance(pairs, measured_enu(pairs), start.bias, cfg, fit);
   return fit;
 }
 
-RigidFit fit_rigid_bias(std::span<const MatchedPair> pairs, const RigidEstimatorConfig& cfg,
+RigidFit fit_rigid_bias(const PairSubset& pairs, const RigidEstimatorConfig& cfg,
                         const Prior& prior) {
-  const std::vector<TrackCloud> clouds = group_by_track(pairs, cfg.min_track_points);
+  std::vector<MatchedPair> copy;
+  std::span<const MatchedPair> span = pairs.source();
+  if (pairs.size() != pairs.source().size()) {  // grouping needs contiguous pairs
+    copy.reserve(pairs.size());
+    for (std::size_t i = 0; i < pairs.size(); ++i) copy.push_back(pairs[i]);
+    span = copy;
+  }
+  const std::vector<TrackCloud> clouds = group_by_track(span, cfg.min_track_points);
   const std::vector<TrackCandidate> cand = rigid_candidates(clouds, cfg, prior);
   return fit_rigid_bias(pairs, cand, cfg, prior);
 }

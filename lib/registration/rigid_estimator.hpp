@@ -22,6 +22,7 @@
 
 #include "registration/genetic.hpp"
 #include "registration/icp.hpp"
+#include "registration/pair_subset.hpp"
 #include "registration/prior.hpp"
 #include "registration/ransac.hpp"
 #include "registration/track_clouds.hpp"
@@ -89,18 +90,17 @@ std::vector<TrackCandidate> rigid_candidates(std::span<const TrackCloud> clouds,
 
 /// GA over `candidates` and refit on `pairs` (which may be a subset of what the candidates came
 /// from only if the caller wants that; the model choice uses matching subsets).
-RigidFit fit_rigid_bias(std::span<const MatchedPair> pairs,
-                        std::span<const TrackCandidate> candidates,
+RigidFit fit_rigid_bias(const PairSubset& pairs, std::span<const TrackCandidate> candidates,
                         const RigidEstimatorConfig& config, const Prior& prior);
 
 /// The ML refit (`refine`) of an earlier fit's bias on other pairs (e.g. all pairs after a fit on
 /// a training part), with covariance/CRLB there; GA fields and candidates are kept from `start`.
 /// With refine = false only the covariance/CRLB are re-evaluated at start.bias.
-RigidFit refit_rigid_bias(std::span<const MatchedPair> pairs, const RigidFit& start,
+RigidFit refit_rigid_bias(const PairSubset& pairs, const RigidFit& start,
                           const RigidEstimatorConfig& config);
 
 /// The whole pipeline on `pairs`.
-RigidFit fit_rigid_bias(std::span<const MatchedPair> pairs, const RigidEstimatorConfig& config,
+RigidFit fit_rigid_bias(const PairSubset& pairs, const RigidEstimatorConfig& config,
                         const Prior& prior);
 
 }  // namespace radreg
