@@ -4,7 +4,13 @@
 //   the bias  : an immutable snapshot swapped atomically (std::atomic<std::shared_ptr>), so the
 //               hot path never waits for the worker and takes no lock to read it.
 // Thread contract: on_plot is called by one thread at a time (the daemon serialises plots per
-// radar); on_adsb and recompute_bias may run concurrently with it (the window has its own mutex).
+// radar); on_adsb and recompute_bias may run concurrently with it (the inbox has its own mutex).
+//
+// Data flow: the hot path appends each plot and ADS-B report to an inbox (a vector swap, no
+// processing). The worker drains the inbox into the paper's associator (coarse gate, K-Medoids
+// votes, TMP >= 85 %), which emits matched pairs (associated plots with the ADS-B spline-synced
+// to the plot time); the pairs form the sliding window the bias is estimated from
+// (registration/estimate_bias: rigid RANSAC+ICP+GA vs polar ML, chosen on held-back data).
 #pragma once
 
 #include <atomic>
@@ -16,7 +22,9 @@
 
 #include "config.hpp"
 #include "validate.hpp"
+#include "association/associator.hpp"
 #include "geo/frames.hpp"
+#include "registration/registration.hpp"
 #include "tracking/kalman.hpp"
 #include "types/bias.hpp"
 #include "types/pairs.hpp"
@@ -29,7 +37,7 @@ struct BiasSnapshot {
   BiasEstimate estimate;                         ///< version 0 = no bias yet
   MeasurementNoise noise;                        ///< noise level estimated from the data
   std::unordered_map<TrackNumber, Icao24> associations;  ///< radar track -> ADS-B flight
-  std::unordered_map<TrackNumber, double> tmp;   ///< track match share of those associations
+  std::unordered_map<TrackNumber, double> tmp;   ///< track match percentage of those associations
 };
 
 struct WorkerResult {
@@ -38,6 +46,7 @@ struct WorkerResult {
   std::string reason;       ///< why not attempted / not accepted
   BiasEstimate estimate;    ///< the candidate (installed if accepted)
   std::size_t pairs = 0;
+  BiasReport report;        ///< both fits and the model choice
   double candidate_residual_m = 0.0;
   double current_residual_m = 0.0;
 };
@@ -75,15 +84,8 @@ class RadarEngine {
     CvFilter filter;
     Time last = 0.0;
   };
-  struct WindowPlot {
-    RadarPlot plot;
-  };
-  struct WindowAdsb {
-    Time time;
-    Vec3 enu;
-  };
 
-  std::vector<MatchedPair> pair_window(BiasSnapshot& assoc_out, Time& t_from, Time& t_to) const;
+  void drain_inbox();
 
   RadarConfig radar_;
   FilterConfig filter_cfg_;
@@ -97,11 +99,17 @@ class RadarEngine {
   std::atomic<Time> latest_time_{0.0};
   std::atomic<Time> latest_adsb_{0.0};
 
-  // sliding window (shared with the worker)
-  mutable std::mutex window_mu_;
-  std::deque<RadarPlot> plots_;
-  std::map<Icao24, std::deque<WindowAdsb>> adsb_;
+  // inbox (hot path -> worker)
+  mutable std::mutex inbox_mu_;
+  std::vector<RadarPlot> inbox_plots_;
+  std::vector<AdsbReport> inbox_adsb_;
   std::atomic<std::size_t> new_plots_{0};
+
+  // worker state: association and the sliding window of matched pairs
+  Associator associator_;
+  std::deque<MatchedPair> pairs_;
+  RegistrationConfig reg_cfg_;
+  Prior prior_;
 
   std::atomic<std::shared_ptr<const BiasSnapshot>> bias_;
   std::uint32_t next_version_ = 1;

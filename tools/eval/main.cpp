@@ -55,7 +55,7 @@ struct OfflineResult {
 
 /// The daemon's engine, driven synchronously in data-time order (worker run every
 /// min_new_pairs plots, as the daemon's worker is triggered).
-OfflineResult run_offline(const SimOutput& sim, const DaemonConfig& cfg) {
+OfflineResult run_offline(const SimOutput& sim, const DaemonConfig& cfg, bool verbose) {
   OfflineResult out;
   RadarEngine engine(cfg.radars[0], cfg);
   std::size_t ip = 0, ia = 0;
@@ -74,6 +74,9 @@ OfflineResult run_offline(const SimOutput& sim, const DaemonConfig& cfg) {
       ++out.bias_runs;
       out.max_tracks_in_window = std::max<std::size_t>(out.max_tracks_in_window, w.estimate.tracks_used);
       if (w.accepted) out.biases.push_back(engine.bias()->estimate);
+      if (verbose)
+        std::cerr << "worker at t=" << std::fixed << sim.plots[ip - 1].plot.time << ": " << w.pairs << " pairs, "
+                  << (w.accepted ? "accepted v" + std::to_string(w.estimate.version) : "not accepted: " + w.reason) << "\n";
     }
   }
   return out;
@@ -132,7 +135,7 @@ Vec3 effect_at(const Bias& b, const Vec3& p) {
 
 int main(int argc, char** argv) {
   std::string scenario_path, tracks_path, config_path;
-  bool json = false;
+  bool json = false, verbose = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string { if (i + 1 >= argc) { usage(); std::exit(2); } return argv[++i]; };
@@ -140,6 +143,7 @@ int main(int argc, char** argv) {
     else if (a == "--tracks") tracks_path = next();
     else if (a == "--config") config_path = next();
     else if (a == "--json") json = true;
+    else if (a == "--verbose") verbose = true;
     else { usage(); return 2; }
   }
   if (scenario_path.empty()) { usage(); return 2; }
@@ -157,7 +161,7 @@ int main(int argc, char** argv) {
       biases = std::move(rec.biases);
       source = "recording " + tracks_path;
     } else {
-      OfflineResult off = run_offline(sim, cfg);
+      OfflineResult off = run_offline(sim, cfg, verbose);
       tracks = std::move(off.tracks);
       biases = std::move(off.biases);
       source = "offline engine";
