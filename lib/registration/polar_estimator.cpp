@@ -43,7 +43,8 @@ double wrap_pi(double x) {
 void relinearise(const MatchedPair& m, PairData& d, double dt) {
   const Vec3& v = m.adsb_vel_enu_mps;
   const Vec3 p = m.adsb_enu_m - dt * v;
-  const double h2 = p.x() * p.x() + p.y() * p.y();
+  // (A target right above the antenna has no azimuth; 1 m² keeps the derivatives finite.)
+  const double h2 = std::max(p.x() * p.x() + p.y() * p.y(), 1.0);
   const double h = std::sqrt(h2);
   const double r2 = h2 + p.z() * p.z();
   const double r = std::sqrt(r2);

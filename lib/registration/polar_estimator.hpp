@@ -9,14 +9,18 @@
 //   elevation_i = el(p_i) + ε₀ + ε_e          ε_e  ~ N(0, σ_e²)
 // Estimator: robust weighted nonlinear least squares — Gauss–Newton with Huber IRLS weights
 // (k = huber_k, on residuals normalised by the per-axis σ), the three σ re-estimated from the
-// residuals (1.4826·MAD) at every iteration; the first iteration is plain least squares from the
-// prior mean. All five parameters are solved for at once, in coordinates normalised by the prior
-// scale (PolarPriorScale), so the information matrix is well conditioned and comparable.
+// residuals (1.4826·MAD, on ≤ 1024 strided pairs while iterating, ≤ 8192 for the final σ̂) at
+// every iteration; the first iteration is plain least squares from the prior mean. All five
+// parameters are solved for at once, in coordinates normalised by the prior scale
+// (PolarPriorScale), so the information matrix is well conditioned and comparable. Coarse to
+// fine: iterations on a strided subsample of ≤ 4096 pairs first, then on all pairs from there.
+// Only Δt enters nonlinearly; the model is linearised in Δt about a reference that is recomputed
+// exactly whenever Δt has moved enough for the second-order term to matter (≥ 1e-8 rad).
 //
 // Uncertainty: `crlb` = inverse Fisher information Σ Jᵢᵀ diag(1/σ̂²) Jᵢ of the free parameters
 // (the model Jacobian at the estimate, the estimated noise): the Cramér–Rao bound of an unbiased
 // estimator with these data. `covariance` = the Huber M-estimator's sandwich A⁻¹BA⁻¹, floored at
-// the CRLB (robust_h: floor_to_bound) — the estimate can never be claimed better than the bound.
+// the CRLB (robust.hpp: floor_to_bound) — the estimate can never be claimed better than the bound.
 //
 // Observability: in normalised coordinates a direction of the information matrix whose
 // eigenvalue λ gives a data-only standard deviation 1/√λ > `unobservable_ratio` (i.e. the data pin

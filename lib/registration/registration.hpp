@@ -4,8 +4,10 @@
 //
 //   pairs ─► model choice (train/held-back split): rigid pipeline (RANSAC → ICP per track → GA →
 //            ML refit) and polar estimator on the training part, both scored on the held-back part
-//        ─► the chosen model refit on all pairs (`refit_on_all`; the rigid refit reuses the
-//            per-track coarse biases, the polar refit starts from the training estimate)
+//        ─► the chosen model refit on all pairs (`refit_on_all`): the rigid ML refit starts
+//            from the training estimate (the GA's choice among the training tracks' coarse biases
+//            stays; with rigid.refine = false the GA reruns on all tracks' coarse biases), the
+//            polar refit starts from the training estimate
 //        ─► Bias + report.
 //
 // Honest inputs only: the pairs and the Prior (nominal accuracy, bias scales) — never the truth.

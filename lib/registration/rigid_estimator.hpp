@@ -7,7 +7,12 @@
 // Gauss–Newton ML refit of that bias on all pairs with their known time correspondences and a
 // per-axis noise σ estimated from the residuals, which also gives the estimate's covariance and
 // its Cramér–Rao bound. With `refine = false` the GA's choice is the result (the paper's method),
-// and the covariance/CRLB are still evaluated at it.
+// and the covariance/CRLB are still evaluated at it. The refit iterates on a strided subsample of
+// ≤ 4096 pairs first, then on all pairs (σ by 1.4826·MAD on ≤ 1024 / ≤ 8192 strided residuals).
+//
+// Correspondences: RANSAC's hypotheses and the refit use the known time correspondences of the
+// MatchedPairs (plot ↔ ADS-B synced to the plot time); ICP uses k-d-tree nearest neighbours as the
+// paper does (IcpConfig::correspondence = kTime switches it to the time correspondences).
 //
 // Defaults derived from the Prior (never from the truth): RANSAC's inlier distance is
 // `inlier_sigmas` × the nominal 3-D error at the track's median range; the per-track rotation
@@ -88,8 +93,8 @@ struct RigidFit {
 std::vector<TrackCandidate> rigid_candidates(std::span<const TrackCloud> clouds,
                                              const RigidEstimatorConfig& config, const Prior& prior);
 
-/// GA over `candidates` and refit on `pairs` (which may be a subset of what the candidates came
-/// from only if the caller wants that; the model choice uses matching subsets).
+/// GA over `candidates`, with its fitness and the ML refit on `pairs` (normally the pairs of the
+/// tracks the candidates came from; the model choice passes its training part).
 RigidFit fit_rigid_bias(const PairSubset& pairs, std::span<const TrackCandidate> candidates,
                         const RigidEstimatorConfig& config, const Prior& prior);
 
