@@ -1,0 +1,1 @@
+radreg_unit_test(eval radreg_eval radreg_tools_common radreg_association radreg_errormodel)
