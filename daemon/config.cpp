@@ -7,6 +7,29 @@
 
 namespace radreg {
 
+bool parse_bias_method(const std::string& s, BiasMethod& out) {
+  for (BiasMethod m : {BiasMethod::kAuto, BiasMethod::kRigid, BiasMethod::kPolar, BiasMethod::kMl, BiasMethod::kKalmanH,
+                       BiasMethod::kFixed, BiasMethod::kNone})
+    if (s == bias_method_name(m)) {
+      out = m;
+      return true;
+    }
+  return false;
+}
+
+const char* bias_method_name(BiasMethod m) {
+  switch (m) {
+    case BiasMethod::kAuto: return "auto";
+    case BiasMethod::kRigid: return "rigid";
+    case BiasMethod::kPolar: return "polar";
+    case BiasMethod::kMl: return "ml";
+    case BiasMethod::kKalmanH: return "kalman-h";
+    case BiasMethod::kFixed: return "fixed";
+    case BiasMethod::kNone: return "none";
+  }
+  return "?";
+}
+
 DaemonConfig load_config(const std::string& path) {
   const nlohmann::json doc = read_json_file(path);
   JsonObject root(doc, path, "");
@@ -55,6 +78,8 @@ DaemonConfig load_config(const std::string& path) {
   }
   if (root.has("filter")) {
     JsonObject f = root.object("filter");
+    if (f.has("model") && !parse_filter_model(f.string("model"), c.filter.model))
+      f.fail("model", "must be one of \"ema-imm\", \"imm\", \"cv\", \"alpha-beta\", \"none\"");
     c.filter.cv.q_horizontal = f.number_or("q_horizontal", c.filter.cv.q_horizontal, 1e-6, 1e4);
     c.filter.cv.q_vertical = f.number_or("q_vertical", c.filter.cv.q_vertical, 1e-6, 1e4);
     c.filter.track_timeout_s = f.number_or("track_timeout_s", c.filter.track_timeout_s, 1, 3600);
@@ -62,6 +87,8 @@ DaemonConfig load_config(const std::string& path) {
   }
   if (root.has("bias")) {
     JsonObject b = root.object("bias");
+    if (b.has("method") && !parse_bias_method(b.string("method"), c.bias.method))
+      b.fail("method", "must be one of \"auto\", \"rigid\", \"polar\", \"ml\", \"kalman-h\", \"fixed\", \"none\"");
     c.bias.window_s = b.number_or("window_s", c.bias.window_s, 10, 86400);
     c.bias.max_window_plots = static_cast<std::size_t>(
         b.integer_or("max_window_plots", static_cast<long long>(c.bias.max_window_plots), 100, 10000000));

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "track_filter.hpp"
 #include "tracking/kalman.hpp"
 #include "tracking/measurement.hpp"
 #include "types/samples.hpp"
@@ -37,11 +38,24 @@ struct InputConfig {
 };
 
 struct FilterConfig {
-  CvConfig cv;
+  FilterModel model = FilterModel::kEmaImm;  ///< "ema-imm" (the paper's), "imm", "cv", "alpha-beta", "none"
+  CvConfig cv;                        ///< q_horizontal / q_vertical apply to "cv"
+  EmaImmConfig ema;
+  ImmConfig imm;
+  AlphaBetaGains alpha_beta;
   double track_timeout_s = 60.0;      ///< delete a track not updated for this long (data time)
 };
 
+/// How the worker estimates the bias: "auto" fits the rigid (paper) and polar models and applies
+/// the one that explains held-back data better; the others force one estimator (baselines).
+/// "fixed" keeps the bias installed at start (restored state, or the evaluator's oracle) and only
+/// re-estimates the noise from the data; "none" applies no bias at all.
+enum class BiasMethod { kAuto, kRigid, kPolar, kMl, kKalmanH, kFixed, kNone };
+bool parse_bias_method(const std::string& s, BiasMethod& out);
+const char* bias_method_name(BiasMethod m);
+
 struct BiasConfig {
+  BiasMethod method = BiasMethod::kAuto;
   double window_s = 1200.0;           ///< sliding window of plots and ADS-B kept per radar
   std::size_t max_window_plots = 200000;  ///< memory bound per radar (oldest dropped first)
   double recompute_interval_s = 5.0;  ///< worker wakes at least this often (wall clock)

@@ -8,6 +8,8 @@
 
 #include "errormodel/robust.hpp"
 #include "geo/correction.hpp"
+#include "registration/kalman_h.hpp"
+#include "registration/ml_registration.hpp"
 #include "registration/residuals.hpp"
 
 namespace radreg {
@@ -26,6 +28,31 @@ Prior prior_of(const RadarConfig& r) {
   p.azimuth_sigma_deg = r.nominal.azimuth_sigma_deg;
   p.elevation_sigma_deg = r.nominal.elevation_sigma_deg;
   return p;
+}
+
+/// The noise of the corrected measurements, from the data: robust (MAD) sigma per polar axis of
+/// corrected radar - synced ADS-B.
+MeasurementNoise noise_of(const Bias& bias, std::span<const MatchedPair> pairs) {
+  std::vector<double> dr, da, de;
+  dr.reserve(pairs.size());
+  da.reserve(pairs.size());
+  de.reserve(pairs.size());
+  for (const auto& p : pairs) {
+    const Corrected c = correct(bias, p.time, p.radar);
+    const Polar a = enu_to_polar(p.adsb_enu_m);
+    dr.push_back(c.polar.range_m - a.range_m);
+    da.push_back(wrap_180(c.polar.azimuth_deg - a.azimuth_deg));
+    de.push_back(c.polar.elevation_deg - a.elevation_deg);
+  }
+  return {std::max(1.0, mad_sigma(dr)), std::max(1e-4, mad_sigma(da)), std::max(1e-4, mad_sigma(de))};
+}
+
+std::size_t count_tracks(const std::vector<MatchedPair>& pairs) {
+  std::vector<TrackNumber> tns;
+  tns.reserve(pairs.size());
+  for (const auto& p : pairs) tns.push_back(p.track_number);
+  std::sort(tns.begin(), tns.end());
+  return static_cast<std::size_t>(std::unique(tns.begin(), tns.end()) - tns.begin());
 }
 
 /// Robust (median) 3-D distance between corrected radar and ADS-B over `pairs`.
@@ -56,17 +83,19 @@ bool RadarEngine::on_plot(const RadarPlot& p, FilteredTrack& out, Reject& reject
   const std::shared_ptr<const BiasSnapshot> snap = bias_.load(std::memory_order_acquire);
   const Corrected c = correct(snap->estimate.bias, p.time, p.polar);
 
-  auto [it, fresh] = tracks_.try_emplace(p.track_number, Track{CvFilter(filter_cfg_.cv), 0.0});
+  auto it = tracks_.find(p.track_number);
+  if (it == tracks_.end()) it = tracks_.emplace(p.track_number, Track{TrackFilter(filter_settings()), 0.0}).first;
   Track& tr = it->second;
-  if (!fresh && c.time <= tr.filter.time()) {
+  if (tr.filter.initialized() && c.time <= tr.filter.time()) {
     reject = Reject::kOutOfOrder;
     return false;
   }
   if (!tr.filter.initialized() || c.time - tr.last > filter_cfg_.track_timeout_s) {
-    tr.filter = CvFilter(filter_cfg_.cv);
+    tr.filter = TrackFilter(filter_settings());
     tr.filter.init(c.time, c.polar, snap->noise);
-  } else {
-    tr.filter.update(c.time, c.polar, snap->noise);
+  } else if (!tr.filter.update(c.time, c.polar, snap->noise)) {
+    reject = Reject::kOutOfOrder;
+    return false;
   }
   tr.last = c.time;
 
@@ -99,6 +128,16 @@ bool RadarEngine::on_plot(const RadarPlot& p, FilteredTrack& out, Reject& reject
   new_plots_.fetch_add(1, std::memory_order_relaxed);
   reject = Reject::kNone;
   return true;
+}
+
+FilterSettings RadarEngine::filter_settings() const {
+  FilterSettings f;
+  f.model = filter_cfg_.model;
+  f.cv = filter_cfg_.cv;
+  f.ema = filter_cfg_.ema;
+  f.imm = filter_cfg_.imm;
+  f.alpha_beta = filter_cfg_.alpha_beta;
+  return f;
 }
 
 void RadarEngine::on_adsb(const AdsbReport& a) {
@@ -141,6 +180,94 @@ void RadarEngine::drain_inbox() {
   }
 }
 
+namespace {
+void fill_polar(const PolarFit& f, BiasEstimate& e) {
+  e.bias.polar = f.bias;
+  for (int k = 0; k < 5; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    e.polar_sigma[i] = std::sqrt(std::max(0.0, f.covariance(k, k)));
+    e.polar_sqrt_crlb[i] = std::sqrt(std::max(0.0, f.crlb(k, k)));
+    e.polar_held[i] = f.held[i];
+  }
+}
+void fill_rigid(const RigidMatrix& cov, const RigidMatrix& crlb, BiasEstimate& e) {
+  if (cov.allFinite()) e.rigid_cov = cov;
+  for (int k = 0; k < 6; ++k) e.rigid_sqrt_crlb[static_cast<std::size_t>(k)] = std::sqrt(std::max(0.0, crlb(k, k)));
+}
+}  // namespace
+
+bool RadarEngine::estimate(const std::vector<MatchedPair>& pairs, WorkerResult& r) {
+  BiasEstimate& e = r.estimate;
+  e.sensor = radar_.id;
+  e.computed = pairs.back().time;
+  e.valid_from = pairs.front().time;
+  e.valid_to = pairs.back().time;
+  e.points_used = static_cast<std::uint32_t>(pairs.size());
+  e.tracks_used = static_cast<std::uint32_t>(count_tracks(pairs));
+  switch (bias_cfg_.method) {
+    case BiasMethod::kAuto: {
+      r.report = estimate_bias(pairs, reg_cfg_, prior_);
+      const BiasReport& rep = r.report;
+      if (!rep.valid) {
+        r.reason = "estimator found no valid bias";
+        return false;
+      }
+      e.method = rep.chosen == BiasModel::kRigid ? "auto:rigid" : rep.chosen == BiasModel::kPolar ? "auto:polar" : "auto:none";
+      e.bias = rep.bias;
+      e.bias.rigid = rep.rigid.bias;  // both models' parameters are reported, whatever the choice
+      fill_polar(rep.polar, e);
+      fill_rigid(rep.rigid.covariance, rep.rigid.crlb, e);
+      e.points_used = static_cast<std::uint32_t>(rep.pairs_used);
+      e.tracks_used = static_cast<std::uint32_t>(rep.tracks_used);
+      break;
+    }
+    case BiasMethod::kRigid: {
+      const RigidFit f = fit_rigid_bias(pairs, reg_cfg_.rigid, prior_);
+      if (!f.valid) {
+        r.reason = "rigid estimator found no valid bias";
+        return false;
+      }
+      e.method = "rigid:ransac-icp-ga";
+      e.bias.model = BiasModel::kRigid;
+      e.bias.rigid = f.bias;
+      fill_rigid(f.covariance, f.crlb, e);
+      break;
+    }
+    case BiasMethod::kPolar: {
+      const PolarFit f = estimate_polar_bias(pairs, prior_, reg_cfg_.polar);
+      if (!f.valid) {
+        r.reason = "polar estimator found no valid bias";
+        return false;
+      }
+      e.method = "polar:ml";
+      e.bias.model = BiasModel::kPolar;
+      fill_polar(f, e);
+      break;
+    }
+    case BiasMethod::kMl: {
+      const MlRegistration m = ml_register_polar(pairs);
+      e.method = "ml[6]";
+      e.bias = m.bias;
+      break;
+    }
+    case BiasMethod::kKalmanH: {
+      const KalmanHResult k = kalman_h_register(pairs, prior_);
+      e.method = "kalman-h[7]";
+      e.bias.model = BiasModel::kRigid;
+      e.bias.rigid = k.bias;
+      e.rigid_cov = k.covariance;
+      break;
+    }
+    case BiasMethod::kFixed:
+    case BiasMethod::kNone:
+      return false;
+  }
+  const ResidualStats before = residual_stats(pairs, Bias{}), after = residual_stats(pairs, e.bias);
+  e.residual_before_m = before.enu_rms_m;
+  e.residual_after_m = after.enu_rms_m;
+  return true;
+}
+
 WorkerResult RadarEngine::recompute_bias() {
   WorkerResult r;
   new_plots_.store(0, std::memory_order_relaxed);
@@ -152,13 +279,7 @@ WorkerResult RadarEngine::recompute_bias() {
     snap->tmp[st.track] = st.tmp;
   }
   const std::vector<MatchedPair> pairs(pairs_.begin(), pairs_.end());
-  std::size_t tracks = 0;
-  {
-    std::vector<TrackNumber> tns;
-    for (const auto& p : pairs) tns.push_back(p.track_number);
-    std::sort(tns.begin(), tns.end());
-    tracks = static_cast<std::size_t>(std::unique(tns.begin(), tns.end()) - tns.begin());
-  }
+  const std::size_t tracks = count_tracks(pairs);
   r.pairs = pairs.size();
   const auto current = bias();
   auto keep_current = [&] {
@@ -173,49 +294,29 @@ WorkerResult RadarEngine::recompute_bias() {
     keep_current();  // the association state stays visible even without a new bias
     return r;
   }
+  if (bias_cfg_.method == BiasMethod::kNone) {
+    r.reason = "bias estimation disabled (bias.method = none)";
+    keep_current();
+    return r;
+  }
+  if (bias_cfg_.method == BiasMethod::kFixed) {
+    // the installed bias stays; only the noise level is learnt from the data
+    auto keep = std::make_shared<BiasSnapshot>(*current);
+    keep->associations = snap->associations;
+    keep->tmp = snap->tmp;
+    keep->noise = noise_of(current->estimate.bias, pairs);
+    install(keep);
+    r.reason = "bias fixed (bias.method = fixed)";
+    return r;
+  }
   r.attempted = true;
-  r.report = estimate_bias(pairs, reg_cfg_, prior_);
-  const BiasReport& rep = r.report;
-  if (!rep.valid) {
-    r.reason = "estimator found no valid bias";
+  if (!estimate(pairs, r)) {
     keep_current();
     return r;
   }
   BiasEstimate& e = r.estimate;
-  e.sensor = radar_.id;
-  e.method = rep.chosen == BiasModel::kRigid ? "ransac-icp-ga" : rep.chosen == BiasModel::kPolar ? "polar-ml" : "none";
-  e.bias = rep.bias;
-  // report both models' parameters whatever the choice
-  e.bias.rigid = rep.rigid.bias;
-  e.bias.polar = rep.polar.bias;
-  e.computed = pairs.back().time;
-  e.valid_from = pairs.front().time;
-  e.valid_to = pairs.back().time;
-  e.points_used = static_cast<std::uint32_t>(rep.pairs_used);
-  e.tracks_used = static_cast<std::uint32_t>(rep.tracks_used);
-  e.residual_before_m = rep.before.enu_rms_m;
-  e.residual_after_m = rep.after.enu_rms_m;
-  if (rep.chosen == BiasModel::kRigid && rep.covariance.rows() == 6) e.rigid_cov = rep.covariance;
-  for (int k = 0; k < 5; ++k) {
-    const auto i = static_cast<std::size_t>(k);
-    if (rep.polar.covariance.rows() == 5) e.polar_sigma[i] = std::sqrt(std::max(0.0, rep.polar.covariance(k, k)));
-    if (rep.polar.crlb.rows() == 5) e.polar_sqrt_crlb[i] = std::sqrt(std::max(0.0, rep.polar.crlb(k, k)));
-    e.polar_held[i] = rep.polar.held[i];
-  }
 
-  // the noise of the corrected measurements, from the data (robust, per polar axis)
-  std::vector<double> dr, da, de;
-  dr.reserve(pairs.size());
-  da.reserve(pairs.size());
-  de.reserve(pairs.size());
-  for (const auto& p : pairs) {
-    const Corrected c = correct(e.bias, p.time, p.radar);
-    const Polar a = enu_to_polar(p.adsb_enu_m);
-    dr.push_back(c.polar.range_m - a.range_m);
-    da.push_back(wrap_180(c.polar.azimuth_deg - a.azimuth_deg));
-    de.push_back(c.polar.elevation_deg - a.elevation_deg);
-  }
-  snap->noise = {std::max(1.0, mad_sigma(dr)), std::max(1e-4, mad_sigma(da)), std::max(1e-4, mad_sigma(de))};
+  snap->noise = noise_of(e.bias, pairs);
 
   // Guard: the candidate replaces the current bias only when it explains the most recent data
   // (the newest quarter of the window) better, by the median 3-D residual.

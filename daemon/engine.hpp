@@ -81,9 +81,12 @@ class RadarEngine {
 
  private:
   struct Track {
-    CvFilter filter;
+    TrackFilter filter;
     Time last = 0.0;
   };
+  FilterSettings filter_settings() const;
+  /// The configured estimator on the window's pairs; false when it gives no estimate.
+  bool estimate(const std::vector<MatchedPair>& pairs, WorkerResult& r);
 
   void drain_inbox();
 

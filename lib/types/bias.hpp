@@ -57,6 +57,8 @@ struct BiasEstimate {
   Bias bias;                          ///< the model applied, with both models' parameters
   /// covariance of the rigid fit, [rotation vector (rad), translation (m)]
   Eigen::Matrix<double, 6, 6> rigid_cov = Eigen::Matrix<double, 6, 6>::Zero();
+  /// square root of the Cramér-Rao bound of the rigid fit, same order (not on DDS)
+  std::array<double, 6> rigid_sqrt_crlb{};
   /// polar parameters in the order range offset m, gain, azimuth deg, elevation deg, time s
   std::array<double, 5> polar_sigma{};
   std::array<double, 5> polar_sqrt_crlb{};

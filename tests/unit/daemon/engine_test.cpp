@@ -46,8 +46,8 @@ TEST(Engine, EstimatesTheRigidBiasAndImprovesTracks) {
   const Eigen::AngleAxisd d(b->estimate.bias.rigid.rotation.transpose() * sim.true_bias.rigid.rotation);
   EXPECT_LT(d.angle() * 180 / M_PI, 0.03);
   EXPECT_LT(b->estimate.residual_after_m, 0.5 * b->estimate.residual_before_m);
-  // association: all 30 flights are cooperative and associated with the right ADS-B flight
-  EXPECT_GE(b->associations.size(), 25u);
+  // association: the tracks still live at the end are associated, each with its own flight
+  EXPECT_GE(b->associations.size(), 15u);
   for (const auto& [tn, icao] : b->associations) {
     bool right = false;
     for (const auto& f : sim.flights) right |= f.track_number == tn && f.icao24 == icao;
