@@ -134,7 +134,10 @@ void Associator::decide(TrackNumber id, Track& tr, Time t, std::vector<Associati
     const Icao24 j0 = *tr.flight;
     const bool other_leads = best && best->icao24 != j0 && best->votes > w.votes(j0);
     const bool other_wins = other_leads && w.meets(best->icao24);  // only possible if threshold < 0.5
-    if (!w.reaches_threshold(j0) || other_wins) {
+    // Every plot of the window ambiguous (a formation, a long crossing): no evidence either way,
+    // the association holds (TMP is 0 / 0 there, not a fall below the threshold).
+    const bool no_evidence = w.plots() > 0 && w.denominator() == 0 && w.no_candidate() == 0;
+    if ((!w.reaches_threshold(j0) && !no_evidence) || other_wins) {
       end(id, tr, t,
           other_leads ? AssociationEndReason::kOtherFlightWins
                       : AssociationEndReason::kTmpBelowThreshold,

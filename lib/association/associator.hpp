@@ -23,7 +23,9 @@
 //  4. TMP window of the plot's radar track updated (O(1)); the association decided:
 //     - associated with flight j: it ends when TMP(i, j) < threshold (reason kOtherFlightWins if
 //       another flight now has more votes, else kTmpBelowThreshold); a new flight that meets the
-//       threshold is then associated at once;
+//       threshold is then associated at once. Exception: while EVERY plot in the window is
+//       ambiguous (TMP = 0 / 0: two flights in formation, a long crossing) there is no evidence
+//       either way and the association holds;
 //     - not associated: the best flight j is associated when TMP >= threshold and votes >=
 //       min_votes, unless j is already associated with another track k: one flight, one radar
 //       track — i takes j only with a strictly higher TMP than k's (k then ends with

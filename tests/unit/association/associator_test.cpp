@@ -178,6 +178,44 @@ TEST(Associator, CrossingFlightIsNeverTakenForTheTrackedOne) {
   }
 }
 
+TEST(Associator, FormationFlightKeepsItsAssociations) {
+  // A and B fly side by side, 300 m apart at the same height and speed, for 400 s (five TMP
+  // windows): a gate holds ~2 km of each flight along track, so K-Medoids splits the pair along
+  // track and the radar points' clusters mix both flights (ambiguous, no vote). With no evidence
+  // either way the associations made before the formation must hold, and neither track may take
+  // the other's flight when they separate.
+  using V = Eigen::Vector3d;
+  const double tan10 = std::tan(10.0 * M_PI / 180.0);
+  Trajectory b = [tan10](double s) {
+    const double lateral = s < 300.0 ? (300.0 - s) * 220.0 * tan10 : s > 700.0 ? (s - 700.0) * 220.0 * tan10 : 0.0;
+    return V(-100e3 + 220.0 * s, 40e3 + 300.0 + lateral, 9000.0);
+  };
+  std::vector<SceneTarget> t{{1, kA, straight(V(-100e3, 40e3, 9000), V(220, 0, 0))}, {2, kB, b}};
+  SceneConfig c;
+  c.duration_s = 1100.0;
+  c.radar_offset_m.setZero();  // clean votes up to the formation: only the ambiguity is tested
+  c.radar_sigma_m.setConstant(50.0);
+  for (std::uint32_t seed : {1u, 2u, 3u, 4u, 5u, 6u}) {
+    c.seed = seed;
+    const Scene sc = make_scene(t, c);
+    const auto run = associate_recording(RadarFrame(c.site), {}, sc.plots, sc.adsb);
+    AssociationTimeline tl;
+    tl.apply(run.events);
+    EXPECT_GT(run.stats.ambiguous, 100u) << "seed " << seed;  // the formation was ambiguous
+    for (const auto& p : sc.plots) {
+      const auto got = tl.flight_at(p.track_number, p.time);
+      if (got) {
+        EXPECT_EQ(*got, *sc.truth.at(p.track_number)) << "seed " << seed;
+      }
+    }
+    for (TrackNumber tr : {1u, 2u}) {
+      ASSERT_EQ(tl.intervals(tr).size(), 1u) << "seed " << seed << " track " << tr;
+      EXPECT_LT(tl.intervals(tr)[0].begin, c.t0 + 100.0);
+      EXPECT_EQ(tl.intervals(tr)[0].end, std::numeric_limits<double>::infinity());
+    }
+  }
+}
+
 TEST(Associator, ReportsEndsOfAssociations) {
   using V = Eigen::Vector3d;
   std::vector<SceneTarget> t;
