@@ -83,6 +83,14 @@ DaemonConfig load_config(const std::string& path) {
     c.filter.cv.q_horizontal = f.number_or("q_horizontal", c.filter.cv.q_horizontal, 1e-6, 1e4);
     c.filter.cv.q_vertical = f.number_or("q_vertical", c.filter.cv.q_vertical, 1e-6, 1e4);
     c.filter.track_timeout_s = f.number_or("track_timeout_s", c.filter.track_timeout_s, 1, 3600);
+    if (f.has("ema_imm")) {
+      JsonObject e = f.object("ema_imm");
+      c.filter.ema.q_cv_horizontal = e.number_or("q_cv_horizontal", c.filter.ema.q_cv_horizontal, 1e-6, 1e4);
+      c.filter.ema.q_turn_horizontal = e.number_or("q_turn_horizontal", c.filter.ema.q_turn_horizontal, 1e-6, 1e4);
+      c.filter.ema.q_vertical = e.number_or("q_vertical", c.filter.ema.q_vertical, 1e-6, 1e4);
+      c.filter.ema.p_stay = e.number_or("p_stay", c.filter.ema.p_stay, 0.5, 0.9999);
+      e.finish();
+    }
     f.finish();
   }
   if (root.has("bias")) {

@@ -24,11 +24,12 @@ PolarMae score_raw(const SimOutput& sim) {
   return acc.mae();
 }
 
-TrackScore score_tracks(const SimOutput& sim, const std::vector<FilteredTrack>& tracks, double settle_s) {
+TrackScore score_tracks(const SimOutput& sim, const std::vector<FilteredTrack>& tracks, double settle_s, Time t_from) {
   TrackScore s;
   s.settle_s = settle_s;
   Accumulator raw, raw_c, raw_n;
   for (const auto& p : sim.plots) {
+    if (p.plot.time < t_from) continue;
     raw.add(p.plot.polar, p.true_polar);
     (sim.flights[p.flight].cooperative ? raw_c : raw_n).add(p.plot.polar, p.true_polar);
   }
@@ -50,7 +51,7 @@ TrackScore score_tracks(const SimOutput& sim, const std::vector<FilteredTrack>& 
       ++s.unmatched;
       continue;
     }
-    if (t.time - first[t.track_number] < settle_s) continue;
+    if (t.time - first[t.track_number] < settle_s || t.time < t_from) continue;
     const TruthPath& path = sim.paths[it->second];
     if (!path.covers(t.time)) {
       ++s.unmatched;

@@ -39,7 +39,9 @@ struct TrackScore {
 
 /// Scores filtered tracks (any order) against the scenario's truth. Tracks are matched to
 /// flights by the radar track number that the simulator gave each flight.
-TrackScore score_tracks(const SimOutput& sim, const std::vector<FilteredTrack>& tracks, double settle_s = 0.0);
+/// Only states at or after `t_from` count (e.g. a steady state after a warm-up).
+TrackScore score_tracks(const SimOutput& sim, const std::vector<FilteredTrack>& tracks, double settle_s = 0.0,
+                        Time t_from = 0.0);
 
 /// Raw plot error only.
 PolarMae score_raw(const SimOutput& sim);
