@@ -1,4 +1,6 @@
-// A DDS peer for integration tests: publishes plots/ADS-B and keeps what radregd publishes.
+// A DDS peer for integration tests: publishes plots/ADS-B and keeps what radregd publishes; with
+// `listen_inputs`, it also keeps the RadarPlot and AdsbReport samples others publish (e.g. the
+// ASTERIX bridge).
 #pragma once
 
 #include <atomic>
@@ -17,7 +19,7 @@ namespace radreg::test {
 
 class Probe {
  public:
-  Probe(int domain, const std::string& profiles) {
+  Probe(int domain, const std::string& profiles, bool listen_inputs = false) {
     radreg::dds::NodeOptions o;
     o.domain_id = domain;
     o.profiles_file = profiles;
@@ -34,6 +36,10 @@ class Probe {
     node_->reader(tt, radreg::dds::Stream::kSamples, &lt_, 2000);
     node_->reader(tb, radreg::dds::Stream::kState, &lb_);
     node_->reader(ts, radreg::dds::Stream::kState, &ls_);
+    if (listen_inputs) {
+      plot_reader_ = node_->reader(tp, radreg::dds::Stream::kSamples, &lp_, 5000);
+      adsb_reader_ = node_->reader(ta, radreg::dds::Stream::kSamples, &la_, 5000);
+    }
   }
   ~Probe() { node_.reset(); }
 
@@ -49,8 +55,25 @@ class Probe {
     adsb_->write(&m);
   }
 
+  /// With listen_inputs: waits until n writers (besides this probe's own) match both input topics.
+  bool wait_input_writers(int n, std::chrono::milliseconds t) {
+    return plot_reader_ && adsb_reader_ && radreg::dds::Node::wait_matched(plot_reader_, n + 1, t) &&
+           radreg::dds::Node::wait_matched(adsb_reader_, n + 1, t);
+  }
+  /// With listen_inputs: the RadarPlot / AdsbReport samples received, in arrival order.
+  std::vector<RadarPlot> plots() {
+    std::lock_guard lk(mu_);
+    return plots_in_;
+  }
+  std::vector<AdsbReport> adsb_reports() {
+    std::lock_guard lk(mu_);
+    return adsb_in_;
+  }
+
   void clear() {
     std::lock_guard lk(mu_);
+    plots_in_.clear();
+    adsb_in_.clear();
     tracks_.clear();
     biases_.clear();
     has_status_ = false;
@@ -102,10 +125,14 @@ class Probe {
   using TrackFn = std::function<void(const msg::FilteredTrack&)>;
   using BiasFn = std::function<void(const msg::BiasEstimate&)>;
   using StatusFn = std::function<void(const msg::DaemonStatus&)>;
+  using PlotFn = std::function<void(const msg::RadarPlot&)>;
+  using AdsbFn = std::function<void(const msg::AdsbReport&)>;
 
   std::mutex mu_;
   std::vector<FilteredTrack> tracks_;
   std::vector<BiasEstimate> biases_;
+  std::vector<RadarPlot> plots_in_;
+  std::vector<AdsbReport> adsb_in_;
   msg::DaemonStatus status_;
   bool has_status_ = false;
   L<msg::FilteredTrack, TrackFn> lt_{[this](const msg::FilteredTrack& m) {
@@ -121,7 +148,17 @@ class Probe {
     status_ = m;
     has_status_ = true;
   }};
+  L<msg::RadarPlot, PlotFn> lp_{[this](const msg::RadarPlot& m) {
+    std::lock_guard lk(mu_);
+    plots_in_.push_back(radreg::dds::from_msg(m));
+  }};
+  L<msg::AdsbReport, AdsbFn> la_{[this](const msg::AdsbReport& m) {
+    std::lock_guard lk(mu_);
+    adsb_in_.push_back(radreg::dds::from_msg(m));
+  }};
   std::unique_ptr<radreg::dds::Node> node_;
+  radreg::dds::fdds::DataReader* plot_reader_ = nullptr;
+  radreg::dds::fdds::DataReader* adsb_reader_ = nullptr;
   radreg::dds::fdds::DataWriter* plots_ = nullptr;
   radreg::dds::fdds::DataWriter* adsb_ = nullptr;
 };

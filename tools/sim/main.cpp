@@ -1,6 +1,13 @@
 // radreg-sim: plays a scenario onto DDS (radar plots at beam time, ADS-B at its period), in real
-// time or faster, or writes the samples to a file. Exits when the scenario is done.
+// time or faster, or writes the samples to a file, or sends them as ASTERIX over UDP (CAT048
+// plots, CAT021 ADS-B: --asterix). Exits when the scenario is done.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <csignal>
 #include <cstring>
@@ -9,13 +16,17 @@
 #include <iostream>
 #include <thread>
 
+#include "asterix/encoder.hpp"
+#include "asterix/time_of_day.hpp"
 #include "common/json_reader.hpp"
 #include "common/scenario_file.hpp"
 #include "dds/adapter.hpp"
 #include "dds/node.hpp"
+#include "geo/frames.hpp"
 #include "radregPubSubTypes.h"
 
 using namespace radreg;
+namespace ax = radreg::asterix;
 
 namespace {
 volatile std::sig_atomic_t g_stop = 0;
@@ -23,17 +34,99 @@ void on_signal(int) { g_stop = 1; }
 
 void usage() {
   std::cerr << "usage: radreg-sim --scenario FILE [--speed X | --asap] [--domain N] [--profiles XML]\n"
-               "                  [--wait-readers N] [--out FILE] [--max-rate N]\n"
+               "                  [--wait-readers N] [--out FILE | --asterix ADDR:PORT [--sac N --sic N]] [--max-rate N]\n"
                "  --speed X         play X times faster than real time (default 1)\n"
                "  --asap            as fast as the readers keep up (reliable, paced by --max-rate)\n"
                "  --max-rate N      at most N samples/s in total (default 20000)\n"
                "  --wait-readers N  wait until N readers match each topic before playing (default 1)\n"
-               "  --out FILE        write the samples as JSON lines instead of publishing\n";
+               "  --out FILE        write the samples as JSON lines instead of publishing\n"
+               "  --asterix ADDR:PORT  send ASTERIX over UDP instead of DDS: plots as CAT048, ADS-B as\n"
+               "                    CAT021 (I010 from --sac N --sic N, default 0/1); paced like DDS\n";
+}
+
+// --- ASTERIX output (--asterix) ---------------------------------------------------------------
+
+/// CAT048 target report of a simulated plot: I010, I140, I020 (single PSR), I040, I161, I070 and
+/// I090 when the plot has them, and I110 = the height of the measured position (range, azimuth,
+/// elevation through the site's WGS-84 frame), so that the measured elevation survives the trip:
+/// the height is written as above MSL with a geoid undulation of 0 (MSL = ellipsoid), which is
+/// what a bridge configured with geoid_undulation_m = 0 assumes.
+ax::cat048::Record to_cat048(const RadarPlot& p, const RadarFrame& frame, ax::DataSourceId src) {
+  ax::cat048::Record r;
+  r.data_source = src;
+  r.time_of_day_s = p.time - ax::utc_midnight(p.time);
+  ax::cat048::TargetReportDescriptor d;
+  d.typ = 1;
+  r.descriptor = d;
+  r.polar = ax::cat048::PolarPosition{p.polar.range_m / ax::kMetresPerNm, p.polar.azimuth_deg};
+  if (p.has_track_number) r.track_number = static_cast<std::uint16_t>(p.track_number & 0xFFF);
+  if (p.has_mode_3a) r.mode_3a = ax::cat048::Mode3A{false, false, false, static_cast<std::uint16_t>(p.mode_3a & 0xFFF)};
+  if (p.has_mode_c && std::isfinite(p.mode_c_height_m)) {
+    ax::cat048::FlightLevel fl;
+    fl.fl = p.mode_c_height_m / (ax::kFeetPerFlightLevel * ax::kMetresPerFoot);
+    r.flight_level = fl;
+  }
+  r.height_3d_ft = frame.polar_to_geodetic(p.polar).height_m / ax::kMetresPerFoot;
+  return r;
+}
+
+/// Callsign in the 6-bit character set of I021/170 (A-Z, 0-9, space), at most 8 characters.
+std::string asterix_callsign(const std::string& cs) {
+  std::string out;
+  for (char c : cs) {
+    if (out.size() == 8) break;
+    if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
+    out += ((c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9')) ? c : ' ';
+  }
+  return out;
+}
+
+/// CAT021 report of a simulated ADS-B report: I010, I040, I071/I073, I131, I140, I145, I080,
+/// I170, I090, I157, I160 (each when the report has the value).
+ax::cat021::Record to_cat021(const AdsbReport& a, ax::DataSourceId src) {
+  ax::cat021::Record r;
+  r.data_source = src;
+  r.descriptor = ax::cat021::TargetReportDescriptor{};
+  const double tod = a.time - ax::utc_midnight(a.time);
+  r.toa_position_s = tod;
+  r.tomr_position_s = tod;
+  r.position_hr = ax::cat021::Position{a.position.lat_deg, a.position.lon_deg};
+  r.geometric_height_ft = a.position.height_m / ax::kMetresPerFoot;
+  if (std::isfinite(a.baro_height_m)) r.flight_level = a.baro_height_m / (ax::kFeetPerFlightLevel * ax::kMetresPerFoot);
+  r.target_address = a.icao24 & 0xFFFFFFu;
+  const std::string cs = asterix_callsign(a.callsign);
+  if (!cs.empty()) r.target_id = cs;
+  ax::cat021::QualityIndicators q;
+  q.nacp = static_cast<std::uint8_t>(a.nacp & 0x0F);
+  q.nucp_nic = static_cast<std::uint8_t>(a.nic & 0x0F);
+  r.quality = q;
+  if (std::isfinite(a.vel_up_mps)) r.geo_vertical_rate = ax::cat021::VerticalRate{false, a.vel_up_mps * 60.0 / ax::kMetresPerFoot};
+  if (std::isfinite(a.vel_east_mps) && std::isfinite(a.vel_north_mps)) {
+    ax::cat021::GroundVector g;
+    g.ground_speed_nm_s = std::hypot(a.vel_east_mps, a.vel_north_mps) / ax::kMetresPerNm;
+    g.track_angle_deg = wrap_360(std::atan2(a.vel_east_mps, a.vel_north_mps) * 180.0 / M_PI);
+    r.ground_vector = g;
+  }
+  return r;
+}
+
+bool parse_host_port(const std::string& s, sockaddr_in& sa) {
+  const auto colon = s.rfind(':');
+  if (colon == std::string::npos) return false;
+  const std::string p = s.substr(colon + 1);
+  if (p.empty() || p.size() > 5 || p.find_first_not_of("0123456789") != std::string::npos) return false;
+  const long port = std::stol(p);
+  if (port <= 0 || port > 65535) return false;
+  sa = sockaddr_in{};
+  sa.sin_family = AF_INET;
+  sa.sin_port = htons(static_cast<std::uint16_t>(port));
+  return inet_pton(AF_INET, s.substr(0, colon).c_str(), &sa.sin_addr) == 1;
 }
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string scenario_path, profiles, out_path;
+  std::string scenario_path, profiles, out_path, asterix_dest;
+  int sac = 0, sic = 1;
   double speed = 1.0, max_rate = 20000.0;
   bool asap = false;
   int domain = 0, wait_readers = 1;
@@ -51,9 +144,13 @@ int main(int argc, char** argv) {
     else if (a == "--profiles") profiles = next();
     else if (a == "--wait-readers") wait_readers = std::stoi(next());
     else if (a == "--out") out_path = next();
+    else if (a == "--asterix") asterix_dest = next();
+    else if (a == "--sac") sac = std::stoi(next());
+    else if (a == "--sic") sic = std::stoi(next());
     else { usage(); return 2; }
   }
-  if (scenario_path.empty() || speed <= 0 || max_rate <= 0) { usage(); return 2; }
+  if (scenario_path.empty() || speed <= 0 || max_rate <= 0 || sac < 0 || sac > 255 || sic < 0 || sic > 255 ||
+      (!asterix_dest.empty() && !out_path.empty())) { usage(); return 2; }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
 
@@ -90,6 +187,83 @@ int main(int argc, char** argv) {
       }
       std::cerr << "radreg-sim: wrote " << evs.size() << " samples to " << out_path << "\n";
       return 0;
+    }
+
+    if (!asterix_dest.empty()) {
+      // One UDP datagram gathers every sample due at the same moment (at most ~1400 octets):
+      // a CAT048 block and/or a CAT021 block, each in time order.
+      sockaddr_in dest{};
+      if (!parse_host_port(asterix_dest, dest)) throw std::runtime_error("--asterix: expected ADDR:PORT, got " + asterix_dest);
+      const int fd = socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+      if (fd < 0) throw std::runtime_error(std::string("socket: ") + std::strerror(errno));
+      const RadarFrame frame(sc.radar.site);
+      const ax::DataSourceId src{static_cast<std::uint8_t>(sac), static_cast<std::uint8_t>(sic)};
+      // due times, as in the DDS loop: real time / speed, at most max_rate samples per second
+      using Clock = std::chrono::steady_clock;
+      const auto wall0 = Clock::now();
+      const double t_first = evs.empty() ? 0.0 : evs.front().t;
+      const auto gap = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / max_rate));
+      std::vector<Clock::time_point> due(evs.size());
+      for (std::size_t i = 0; i < evs.size(); ++i) {
+        auto d = asap ? wall0 : wall0 + std::chrono::duration_cast<Clock::duration>(
+                                            std::chrono::duration<double>((evs[i].t - t_first) / speed));
+        due[i] = i == 0 ? d : std::max(d, due[i - 1] + gap);
+      }
+      std::size_t plots = 0, reports = 0, datagrams = 0, enc_failed = 0, send_failed = 0;
+      std::vector<ax::cat048::Record> r48;
+      std::vector<ax::cat021::Record> r21;
+      std::vector<std::uint8_t> out, one;
+      for (std::size_t i = 0; i < evs.size() && !g_stop;) {
+        std::this_thread::sleep_until(due[i]);
+        r48.clear();
+        r21.clear();
+        bool plot_first = evs[i].plot;
+        std::size_t bytes = 6;
+        const auto now = Clock::now();
+        for (std::size_t taken = 0; i < evs.size() && (due[i] <= now || taken == 0) && bytes < 1400; ++i, ++taken) {
+          one.clear();
+          std::optional<ax::EncodeError> err;
+          if (evs[i].plot) {
+            r48.push_back(to_cat048(sim.plots[evs[i].i].plot, frame, src));
+            err = ax::encode_record(r48.back(), one);
+            if (err) r48.pop_back();
+          } else {
+            r21.push_back(to_cat021(sim.adsb[evs[i].i].report, src));
+            err = ax::encode_record(r21.back(), one);
+            if (err) r21.pop_back();
+          }
+          if (err) {
+            if (++enc_failed <= 5) std::cerr << "radreg-sim: cannot encode a sample: " << err->to_string() << "\n";
+            continue;
+          }
+          bytes += one.size();
+        }
+        out.clear();
+        std::optional<ax::EncodeError> e1, e2;
+        if (plot_first) {
+          if (!r48.empty()) e1 = ax::encode_block(std::span<const ax::cat048::Record>(r48), out);
+          if (!r21.empty()) e2 = ax::encode_block(std::span<const ax::cat021::Record>(r21), out);
+        } else {
+          if (!r21.empty()) e2 = ax::encode_block(std::span<const ax::cat021::Record>(r21), out);
+          if (!r48.empty()) e1 = ax::encode_block(std::span<const ax::cat048::Record>(r48), out);
+        }
+        if (e1 || e2) throw std::runtime_error("ASTERIX block: " + (e1 ? e1 : e2)->to_string());
+        if (out.empty()) continue;
+        if (sendto(fd, out.data(), out.size(), 0, reinterpret_cast<const sockaddr*>(&dest), sizeof dest) !=
+            static_cast<ssize_t>(out.size())) {
+          ++send_failed;
+          continue;
+        }
+        ++datagrams;
+        plots += r48.size();
+        reports += r21.size();
+      }
+      close(fd);
+      const double secs = std::chrono::duration<double>(Clock::now() - wall0).count();
+      std::cerr << "radreg-sim: sent " << plots << " CAT048 plots and " << reports << " CAT021 reports in "
+                << datagrams << " datagrams to " << asterix_dest << " in " << std::fixed << std::setprecision(1) << secs
+                << " s (" << enc_failed << " encode failures, " << send_failed << " send failures)\n";
+      return enc_failed == 0 && send_failed == 0 && !g_stop ? 0 : 1;
     }
 
     radreg::dds::NodeOptions o;
