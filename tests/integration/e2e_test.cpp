@@ -7,6 +7,8 @@
 #include <map>
 #include <set>
 
+#include <nlohmann/json.hpp>
+
 #include "common/recording.hpp"
 #include "common/scenario_file.hpp"
 #include "eval/score.hpp"
@@ -70,5 +72,29 @@ TEST(EndToEnd, BadConfigIsFatalAndNamesTheKey) {
   const std::string text((std::istreambuf_iterator<char>(in)), {});
   EXPECT_NE(text.find("radars[0].site.lat_deg"), std::string::npos) << text;
   EXPECT_NE(text.find("bad.json"), std::string::npos) << text;
+  if (!HasFailure()) fs::remove_all(run.dir);
+}
+
+TEST(Eval, PaperS2TableHasEveryMethodAndThePaperMethodBeatsRaw) {
+  TestRun run("eval", 155);
+  const std::string out = run.log("eval");
+  Process eval({kBin + "/tools/radreg-eval", "--scenario", std::string(RADREG_TEST_DATA) + "/scenarios/paper-s2.json", "--json"},
+               out);
+  ASSERT_EQ(eval.wait_exit(240s), 0);
+  std::ifstream in(out);
+  const auto j = nlohmann::json::parse(in);
+  for (const char* m : {"raw", "radreg", "paper", "ml", "kalman-h", "alpha-beta", "oracle"})
+    ASSERT_TRUE(j["methods"].contains(m)) << m;
+  const auto& raw = j["methods"]["raw"]["all"];
+  for (const char* m : {"paper", "radreg"}) {
+    const auto& a = j["methods"][m]["all"];
+    EXPECT_LT(a["range_m"].get<double>(), raw["range_m"].get<double>()) << m;
+    EXPECT_LT(a["elevation_deg"].get<double>(), raw["elevation_deg"].get<double>()) << m;
+    EXPECT_LT(a["azimuth_deg"].get<double>(), raw["azimuth_deg"].get<double>()) << m;
+  }
+  // the rigid bias is recovered: its effect at the traffic centroid within a few metres
+  EXPECT_LT(j["methods"]["paper"]["bias_effect_error_at_centroid_m"].get<double>(), 10.0);
+  // association on paper-s2: every association correct
+  EXPECT_GE(j["association"]["per_track"]["precision"].get<double>(), 0.995);
   if (!HasFailure()) fs::remove_all(run.dir);
 }
