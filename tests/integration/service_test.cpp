@@ -200,7 +200,7 @@ TEST(Service, ARadarWithoutAdsbKeepsItsBiasAndSaysSo) {
       << probe.counter("plot.accepted") << ", rejected past " << probe.counter("plot.rejected.time_past");
   const msg::SensorStatus s1 = sensor(1), s2 = sensor(2);
   EXPECT_TRUE(s1.adsb_traffic());
-  EXPECT_GT(s1.associated_tracks(), 20u);
+  EXPECT_GE(s1.associated_tracks(), 10u);  // live associations at the end (tracks that left have timed out)
   EXPECT_FALSE(s2.adsb_traffic()) << "radar 2 has no associated ADS-B and must say so";
   EXPECT_EQ(s2.associated_tracks(), 0u);
   EXPECT_EQ(s2.bias_version(), 5u) << "radar 2 must keep its last good bias";
