@@ -33,7 +33,7 @@ class Probe {
     auto* ts = node_->topic(radreg::dds::kTopicDaemonStatus, TypeSupport(new msg::DaemonStatusPubSubType()));
     plots_ = node_->writer(tp, radreg::dds::Stream::kSamples, 5000);
     adsb_ = node_->writer(ta, radreg::dds::Stream::kSamples, 5000);
-    node_->reader(tt, radreg::dds::Stream::kSamples, &lt_, 2000);
+    track_reader_ = node_->reader(tt, radreg::dds::Stream::kSamples, &lt_, 2000);
     node_->reader(tb, radreg::dds::Stream::kState, &lb_);
     node_->reader(ts, radreg::dds::Stream::kState, &ls_);
     if (listen_inputs) {
@@ -43,8 +43,10 @@ class Probe {
   }
   ~Probe() { node_.reset(); }
 
+  /// Waits until radregd's inputs and its FilteredTrack output are matched both ways.
   bool wait_daemon(std::chrono::milliseconds t) {
-    return radreg::dds::Node::wait_matched(plots_, 1, t) && radreg::dds::Node::wait_matched(adsb_, 1, t);
+    return radreg::dds::Node::wait_matched(plots_, 1, t) && radreg::dds::Node::wait_matched(adsb_, 1, t) &&
+           radreg::dds::Node::wait_matched(track_reader_, 1, t);
   }
   void publish(const RadarPlot& p) {
     msg::RadarPlot m = radreg::dds::to_msg(p);
@@ -159,6 +161,7 @@ class Probe {
   std::unique_ptr<radreg::dds::Node> node_;
   radreg::dds::fdds::DataReader* plot_reader_ = nullptr;
   radreg::dds::fdds::DataReader* adsb_reader_ = nullptr;
+  radreg::dds::fdds::DataReader* track_reader_ = nullptr;
   radreg::dds::fdds::DataWriter* plots_ = nullptr;
   radreg::dds::fdds::DataWriter* adsb_ = nullptr;
 };
