@@ -135,6 +135,7 @@ msg::BiasEstimate to_msg(const BiasEstimate& b) {
   }
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j) r.cov()[static_cast<std::size_t>(i * 6 + j)] = b.rigid_cov(i, j);
+  for (std::size_t i = 0; i < 6; ++i) r.sqrt_crlb()[i] = b.rigid_sqrt_crlb[i];
   auto& p = m.polar();
   p.range_offset_m(b.bias.polar.range_offset_m);
   p.range_gain(b.bias.polar.range_gain);
@@ -167,6 +168,7 @@ BiasEstimate from_msg(const msg::BiasEstimate& m) {
   for (int i = 0; i < 3; ++i) b.bias.rigid.translation_m[i] = m.rigid().translation_m()[static_cast<std::size_t>(i)];
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j) b.rigid_cov(i, j) = m.rigid().cov()[static_cast<std::size_t>(i * 6 + j)];
+  for (std::size_t i = 0; i < 6; ++i) b.rigid_sqrt_crlb[i] = m.rigid().sqrt_crlb()[i];
   const auto& p = m.polar();
   b.bias.polar = {p.range_offset_m(), p.range_gain(), p.azimuth_offset_deg(), p.elevation_offset_deg(), p.time_offset_s()};
   for (std::size_t i = 0; i < 5; ++i) {

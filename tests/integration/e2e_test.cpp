@@ -12,6 +12,7 @@
 #include "common/recording.hpp"
 #include "common/scenario_file.hpp"
 #include "eval/score.hpp"
+#include "geo/correction.hpp"
 #include "harness.hpp"
 
 using namespace radreg;
@@ -54,9 +55,32 @@ TEST(EndToEnd, FilteredTracksForEveryRadarTrackAndBetterThanRaw) {
   EXPECT_LT(s.filtered.range_m, s.raw.range_m);
   EXPECT_LT(s.filtered.azimuth_deg, s.raw.azimuth_deg);
   EXPECT_LT(s.filtered.elevation_deg, s.raw.elevation_deg);
-  // after the first bias, the correction is substantial (bias is ~5x the noise here)
+  // after the first bias, the correction is substantial (bias is ~5x the noise here), and the
+  // tracks after the swap to a bias are much better than before it
   EXPECT_LT(s.filtered_biased.elevation_deg, 0.5 * s.raw.elevation_deg);
   EXPECT_LT(s.filtered_biased.azimuth_deg, 0.5 * s.raw.azimuth_deg);
+  EXPECT_LT(s.filtered_biased.elevation_deg, 0.5 * s.filtered_unbiased.elevation_deg);
+  // the published bias converged to the truth: its effect within 15 m everywhere in coverage
+  const BiasEstimate& last = r.biases.back();
+  for (const auto& p : sim.plots) {
+    const Corrected a = correct(last.bias, p.plot.time, p.plot.polar), b = correct(sim.true_bias, p.plot.time, p.plot.polar);
+    ASSERT_LT((polar_to_enu(a.polar) - polar_to_enu(b.polar)).norm(), 15.0);
+  }
+  // radreg-eval on the recording agrees with the offline run of the same engine (steady state)
+  auto eval_json = [&](const std::vector<std::string>& extra, const std::string& name) {
+    const std::string out = run.log(name);
+    Process e(cat({kBin + "/tools/radreg-eval", "--scenario", scenario, "--json"}, extra), out);
+    EXPECT_EQ(e.wait_exit(120s), 0);
+    std::ifstream in(out);
+    return nlohmann::json::parse(in);
+  };
+  const auto live = eval_json({"--tracks", rec}, "eval-live");
+  const auto offline = eval_json({"--methods", "radreg"}, "eval-offline");
+  for (const char* axis : {"range_m", "elevation_deg", "azimuth_deg"}) {
+    const double a = live["methods"]["recording"]["steady"][axis].get<double>();
+    const double b = offline["methods"]["radreg"]["steady"][axis].get<double>();
+    EXPECT_NEAR(a, b, 0.1 * b) << axis << ": live " << a << " vs offline " << b;
+  }
   if (!HasFailure()) fs::remove_all(run.dir);
 }
 

@@ -62,6 +62,9 @@ nlohmann::json to_json(const BiasEstimate& b) {
   j["polar_sigma"] = b.polar_sigma;
   j["polar_sqrt_crlb"] = b.polar_sqrt_crlb;
   j["polar_held"] = b.polar_held;
+  std::vector<double> cov(b.rigid_cov.data(), b.rigid_cov.data() + 36);
+  j["rigid_cov_colmajor"] = cov;
+  j["rigid_sqrt_crlb"] = b.rigid_sqrt_crlb;
   j["tracks_used"] = b.tracks_used;
   j["points_used"] = b.points_used;
   j["residual_before_m"] = b.residual_before_m;
@@ -88,6 +91,12 @@ BiasEstimate bias_from_json(const nlohmann::json& j) {
   b.polar_sigma = j.at("polar_sigma").get<std::array<double, 5>>();
   b.polar_sqrt_crlb = j.at("polar_sqrt_crlb").get<std::array<double, 5>>();
   b.polar_held = j.at("polar_held").get<std::array<bool, 5>>();
+  if (j.contains("rigid_cov_colmajor")) {
+    const auto c = j.at("rigid_cov_colmajor").get<std::vector<double>>();
+    if (c.size() != 36) throw std::runtime_error("rigid_cov_colmajor must have 36 elements");
+    b.rigid_cov = Eigen::Map<const Eigen::Matrix<double, 6, 6>>(c.data());
+  }
+  if (j.contains("rigid_sqrt_crlb")) b.rigid_sqrt_crlb = j.at("rigid_sqrt_crlb").get<std::array<double, 6>>();
   b.tracks_used = j.at("tracks_used").get<std::uint32_t>();
   b.points_used = j.at("points_used").get<std::uint32_t>();
   b.residual_before_m = j.at("residual_before_m").get<double>();

@@ -4,7 +4,8 @@
 //    "lat_deg":..,"lon_deg":..,"height_m":..,"range_m":..,"azimuth_deg":..,"elevation_deg":..,
 //    "associated":true,"icao24":1234,"bias_version":2,"cov_diag":[6 numbers]}
 //   {"topic":"BiasEstimate","sensor":1,"version":2,"computed":..,"method":"..","model":1,
-//    "rotation":[9],"translation_m":[3],"polar":[5],"polar_sigma":[5],"polar_sqrt_crlb":[5],
+//    "rotation_colmajor":[9],"translation_m":[3],"rigid_cov_colmajor":[36],"rigid_sqrt_crlb":[6],
+//    "polar":[5],"polar_sigma":[5],"polar_sqrt_crlb":[5],"polar_held":[5],
 //    "tracks_used":..,"points_used":..,"residual_before_m":..,"residual_after_m":..}
 //   {"topic":"DaemonStatus", ...the status fields...}
 #pragma once

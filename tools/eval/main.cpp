@@ -224,6 +224,7 @@ int main(int argc, char** argv) {
 
     std::vector<Method> methods;
     if (!tracks_path.empty()) {
+      methods.push_back(all_methods().front());  // raw
       methods.push_back({"recording", "what radregd published (" + tracks_path + ")", BiasMethod::kAuto, FilterModel::kEmaImm});
     } else if (methods_arg.empty()) {
       methods = all_methods();
@@ -249,7 +250,9 @@ int main(int argc, char** argv) {
     for (const auto& m : methods) {
       Result r{m, {}, {}, {}, -1};
       std::vector<FilteredTrack>& tracks = r.tracks;
-      if (m.name == "recording") {
+      if (m.name == "raw") {
+        // the plots themselves: scored from the simulation, nothing to run
+      } else if (m.name == "recording") {
         Recording rec = read_recording(tracks_path);
         tracks = std::move(rec.tracks);
         r.biases = std::move(rec.biases);
