@@ -5,7 +5,7 @@
 #include <limits>
 #include <numeric>
 
-#include "registration/random.hpp"
+#include "types/random.hpp"
 #include "registration/rigid_fit.hpp"
 
 namespace radreg {

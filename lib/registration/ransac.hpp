@@ -12,7 +12,7 @@
 #include <cstddef>
 #include <span>
 
-#include "registration/random.hpp"
+#include "types/random.hpp"
 #include "registration/rigid_fit.hpp"
 
 namespace radreg {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "registration/pair_subset.hpp"
-#include "registration/random.hpp"
+#include "types/random.hpp"
 #include "registration/rigid_fit.hpp"
 #include "registration/robust.hpp"
 

@@ -11,7 +11,7 @@
 #include <numeric>
 
 #include "geo/correction.hpp"
-#include "sim/random.hpp"
+#include "types/random.hpp"
 
 namespace radreg {
 namespace {
@@ -109,11 +109,11 @@ SimOutput simulate(const Scenario& sc, const std::vector<Flight>& all_flights) {
   std::vector<std::size_t> perm(n);
   std::iota(perm.begin(), perm.end(), 0);
   Rng rng_tn(sc.seed, "track-numbers");
-  for (std::size_t i = n; i > 1; --i) std::swap(perm[i - 1], perm[rng_tn.below(i)]);
+  for (std::size_t i = n; i > 1; --i) std::swap(perm[i - 1], perm[rng_tn.index(i)]);
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
   Rng rng_nc(sc.seed, "non-cooperative");
-  for (std::size_t i = n; i > 1; --i) std::swap(order[i - 1], order[rng_nc.below(i)]);
+  for (std::size_t i = n; i > 1; --i) std::swap(order[i - 1], order[rng_nc.index(i)]);
   const std::size_t n_noncoop =
       static_cast<std::size_t>(std::llround(sc.traffic.non_cooperative_share * static_cast<double>(n)));
   std::vector<bool> coop(n, true);
@@ -184,16 +184,16 @@ SimOutput simulate(const Scenario& sc, const std::vector<Flight>& all_flights) {
       rp.has_track_number = true;
       rp.track_number = out.flights[i].track_number;
       if (sc.cartesian) {
-        const Vec3 noise(rng_noise.normal(sigma.x()), rng_noise.normal(sigma.y()), rng_noise.normal(sigma.z()));
+        const Vec3 noise(rng_noise.normal(0.0, sigma.x()), rng_noise.normal(0.0, sigma.y()), rng_noise.normal(0.0, sigma.z()));
         rp.polar = enu_to_polar(rot * truth + offset + noise);
         rp.time = t;
       } else if (sc.polar) {
         const auto& pe = *sc.polar;
         const Corrected d = distort(out.true_bias, t, sp.true_polar);
         rp.time = d.time;
-        rp.polar.range_m = d.polar.range_m + rng_noise.normal(pe.range_sigma_m);
-        rp.polar.azimuth_deg = wrap_360(d.polar.azimuth_deg + rng_noise.normal(pe.azimuth_sigma_deg));
-        rp.polar.elevation_deg = d.polar.elevation_deg + rng_noise.normal(pe.elevation_sigma_deg);
+        rp.polar.range_m = d.polar.range_m + rng_noise.normal(0.0, pe.range_sigma_m);
+        rp.polar.azimuth_deg = wrap_360(d.polar.azimuth_deg + rng_noise.normal(0.0, pe.azimuth_sigma_deg));
+        rp.polar.elevation_deg = d.polar.elevation_deg + rng_noise.normal(0.0, pe.elevation_sigma_deg);
       } else {
         rp.polar = sp.true_polar;
         rp.time = t;
@@ -224,9 +224,9 @@ SimOutput simulate(const Scenario& sc, const std::vector<Flight>& all_flights) {
       double x, y, z;
       wgs.Forward(g.lat_deg, g.lon_deg, g.height_m, x, y, z, m);
       const Mat3 local_to_ecef = (Mat3() << m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8]).finished();
-      const Vec3 err(rng_adsb.normal(sc.adsb_error.horizontal_sigma_m),
-                     rng_adsb.normal(sc.adsb_error.horizontal_sigma_m),
-                     rng_adsb.normal(sc.adsb_error.vertical_sigma_m));
+      const Vec3 err(rng_adsb.normal(0.0, sc.adsb_error.horizontal_sigma_m),
+                     rng_adsb.normal(0.0, sc.adsb_error.horizontal_sigma_m),
+                     rng_adsb.normal(0.0, sc.adsb_error.vertical_sigma_m));
       const Geodetic noisy = ecef_to_geodetic(Vec3(x, y, z) + local_to_ecef * err);
       const Vec3 v_local = local_to_ecef.transpose() * (enu_to_ecef * path.velocity(t));
       SimAdsb a;

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <vector>
 
-#include "registration/random.hpp"
+#include "types/random.hpp"
 
 using namespace radreg;
 

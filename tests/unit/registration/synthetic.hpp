@@ -13,7 +13,7 @@
 
 #include "geo/correction.hpp"
 #include "geo/frames.hpp"
-#include "registration/random.hpp"
+#include "types/random.hpp"
 #include "registration/rigid_fit.hpp"
 #include "types/bias.hpp"
 #include "types/pairs.hpp"

@@ -1,13 +1,14 @@
-// Deterministic random numbers for the randomised parts of registration (RANSAC samples, the
-// genetic algorithm). Self-contained (xoshiro256** seeded through splitmix64, Box–Muller normals)
-// so that a fixed seed gives bit-identical results with every standard library, unlike the
-// implementation-defined std:: distributions. A value type: no global state.
+// Deterministic random numbers for every randomised part of radreg (the simulator, RANSAC samples,
+// the genetic algorithm). Self-contained (xoshiro256** seeded through splitmix64, Box–Muller
+// normals) so that a fixed seed gives bit-identical results with every standard library, unlike
+// the implementation-defined std:: distributions. A value type: no global state.
 #pragma once
 
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <numbers>
+#include <string_view>
 
 namespace radreg {
 
@@ -17,6 +18,9 @@ class Rng {
     std::uint64_t z = seed;
     for (auto& s : s_) s = splitmix64(z);
   }
+  /// A stream for one purpose: streams with different `purpose` strings are independent, so
+  /// adding a new use of randomness never changes the draws of the others.
+  Rng(std::uint64_t seed, std::string_view purpose) : Rng(seed ^ fnv1a(purpose)) {}
 
   /// Uniform 64-bit integer.
   std::uint64_t next() {
@@ -61,6 +65,11 @@ class Rng {
   double normal(double mean, double sigma) { return mean + sigma * normal(); }
 
  private:
+  static std::uint64_t fnv1a(std::string_view s) {
+    std::uint64_t h = 1469598103934665603ULL;
+    for (char c : s) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
+    return h;
+  }
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   static std::uint64_t splitmix64(std::uint64_t& z) {
     z += 0x9e3779b97f4a7c15ULL;
