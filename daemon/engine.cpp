@@ -148,6 +148,13 @@ void RadarEngine::on_adsb(const AdsbReport& a) {
   if (a.time > latest_adsb_.load(std::memory_order_relaxed)) latest_adsb_.store(a.time, std::memory_order_relaxed);
 }
 
+void RadarEngine::count(const std::vector<AssociationEvent>& events) {
+  for (const auto& e : events) {
+    if (e.kind == AssociationEventKind::kStarted) assoc_started_.fetch_add(1, std::memory_order_relaxed);
+    else assoc_ended_[static_cast<std::size_t>(e.reason)].fetch_add(1, std::memory_order_relaxed);
+  }
+}
+
 void RadarEngine::drain_inbox() {
   std::vector<RadarPlot> plots;
   std::vector<AdsbReport> adsb;
@@ -167,11 +174,11 @@ void RadarEngine::drain_inbox() {
     std::size_t jp = ip;
     while (jp < plots.size() && plots[jp].time < batch_end) ++jp;
     while (ia < adsb.size() && adsb[ia].time <= batch_end) associator_.add_adsb(adsb[ia++]);
-    associator_.add_scan(std::span<const RadarPlot>(plots.data() + ip, jp - ip));
+    count(associator_.add_scan(std::span<const RadarPlot>(plots.data() + ip, jp - ip)));
     ip = jp;
   }
   while (ia < adsb.size()) associator_.add_adsb(adsb[ia++]);
-  associator_.add_scan({});
+  count(associator_.add_scan({}));
   for (auto& mp : associator_.take_matched_pairs()) pairs_.push_back(std::move(mp));
   if (!pairs_.empty()) {
     const Time newest = pairs_.back().time;

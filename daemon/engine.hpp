@@ -13,6 +13,7 @@
 // (registration/estimate_bias: rigid RANSAC+ICP+GA vs polar ML, chosen on held-back data).
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <deque>
 #include <map>
@@ -75,6 +76,11 @@ class RadarEngine {
   void install(std::shared_ptr<const BiasSnapshot> b) { bias_.store(std::move(b), std::memory_order_release); }
 
   std::size_t track_count() const { return track_count_.load(std::memory_order_relaxed); }
+  /// Association events so far: started, and ended by reason (AssociationEndReason order).
+  std::uint64_t associations_started() const { return assoc_started_.load(std::memory_order_relaxed); }
+  std::uint64_t associations_ended(AssociationEndReason r) const {
+    return assoc_ended_[static_cast<std::size_t>(r)].load(std::memory_order_relaxed);
+  }
   /// Newest plot time seen (data clock of this radar), 0 if none.
   Time latest_time() const { return latest_time_.load(std::memory_order_relaxed); }
   Time latest_adsb_time() const { return latest_adsb_.load(std::memory_order_relaxed); }
@@ -107,6 +113,9 @@ class RadarEngine {
   std::vector<RadarPlot> inbox_plots_;
   std::vector<AdsbReport> inbox_adsb_;
   std::atomic<std::size_t> new_plots_{0};
+  std::atomic<std::uint64_t> assoc_started_{0};
+  std::array<std::atomic<std::uint64_t>, 5> assoc_ended_{};
+  void count(const std::vector<AssociationEvent>& events);
 
   // worker state: association and the sliding window of matched pairs
   Associator associator_;

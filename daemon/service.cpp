@@ -222,6 +222,18 @@ void Service::publish_status() {
   add("bias.attempts", bias_attempts_.load());
   add("bias.rejected_by_guard", bias_rejected_by_guard_.load());
   add("status.published", status_published_.load());
+  {
+    std::uint64_t started = 0, ended[5] = {};
+    for (auto& [id, radar] : radars_) {
+      started += radar->engine->associations_started();
+      for (int k = 1; k < 5; ++k) ended[k] += radar->engine->associations_ended(static_cast<AssociationEndReason>(k));
+    }
+    add("association.started", started);
+    add("association.ended.tmp_below_threshold", ended[1]);
+    add("association.ended.other_flight_wins", ended[2]);
+    add("association.ended.flight_taken", ended[3]);
+    add("association.ended.track_timeout", ended[4]);
+  }
   add("state.saved", state_saved_.load());
   add("state.save_errors", state_save_errors_.load());
   add("state.restored", state_restored_.load());

@@ -203,6 +203,10 @@ TEST(Service, ARadarWithoutAdsbKeepsItsBiasAndSaysSo) {
   EXPECT_GE(s1.associated_tracks(), 10u);  // live associations at the end (tracks that left have timed out)
   EXPECT_FALSE(s2.adsb_traffic()) << "radar 2 has no associated ADS-B and must say so";
   EXPECT_EQ(s2.associated_tracks(), 0u);
+  // association starts and ends are reported on the status topic
+  EXPECT_GE(probe.counter("association.started"), 25u);
+  EXPECT_LE(probe.counter("association.started"), 40u);
+  EXPECT_GT(probe.counter("association.ended.track_timeout") + probe.counter("association.ended.tmp_below_threshold"), 0u);
   EXPECT_EQ(s2.bias_version(), 5u) << "radar 2 must keep its last good bias";
   EXPECT_GT(s2.bias_age_s(), 100.0);
   // its filtered tracks use that bias
