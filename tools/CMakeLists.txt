@@ -9,6 +9,7 @@ if(NOT RADREG_LIB_ONLY)
   radreg_tool(radreg-record record radreg_tools_common radreg_dds)
   radreg_tool(radreg-eval eval radreg_tools_common radreg_engine radreg_eval)
   radreg_tool(radreg-mon mon radreg_dds nlohmann_json::nlohmann_json)
+  radreg_tool(radreg-bench bench radreg_dds radreg_tools_common radreg_geo nlohmann_json::nlohmann_json Threads::Threads)
   # radreg-asterix: its ASTERIX -> sample logic (no I/O, no DDS) is a library the tests link too
   add_library(radreg_asterix_bridge STATIC asterix/bridge.cpp)
   target_include_directories(radreg_asterix_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
