@@ -74,6 +74,10 @@ struct Options {
   std::string only;          ///< empty: every section
   std::string build_dir;     ///< where radregd and the bench_* programs are
   std::string profiles;      ///< Fast DDS profile (the loopback one)
+  /// participant profile in that file, for this program and radregd. Named explicitly: Fast DDS
+  /// 2.9's load_XML_profiles_file does not make the file's is_default_profile the default
+  /// participant QoS, so an empty name means Fast DDS's built-in transports (SHM + UDP, multicast).
+  std::string participant_profile = "radreg_loopback";
   int domain = 207;
   int pingpong_n = 5000;
   double duration_s = 0;     ///< sustained-throughput duration per rate (0: 60 s, quick 10 s)
@@ -84,11 +88,14 @@ struct Options {
 
 void usage() {
   std::cerr << "usage: radreg-bench [--quick] [--only dds|daemon|throughput|memory|lib] [--build-dir DIR]\n"
-               "                    [--profiles XML] [--domain N] [--pingpong N] [--duration S] [--keep]\n"
+               "                    [--profiles XML] [--participant-profile NAME] [--domain N] [--pingpong N]\n"
+               "                    [--duration S] [--keep]\n"
                "  --quick        shorter runs (throughput 10 s per rate, smaller memory window)\n"
                "  --only S       one section (daemon also runs dds, for the ratio)\n"
                "  --build-dir    the build tree (default: the one this program is in)\n"
                "  --profiles     Fast DDS profile (default: <source>/config/fastdds-loopback.xml)\n"
+               "  --participant-profile  its participant profile, for radreg-bench and radregd (default\n"
+               "                 radreg_loopback; \"\" = none named, i.e. Fast DDS's built-in transports)\n"
                "  --domain       DDS domain (default 207)\n"
                "  --pingpong     round trips of the bare DDS ping-pong (default 5000)\n"
                "  --duration     seconds per rate of the sustained-throughput section (default 60)\n"
@@ -106,6 +113,7 @@ bool parse(int argc, char** argv, Options& o) {
     else if (a == "--only") o.only = next();
     else if (a == "--build-dir") o.build_dir = next();
     else if (a == "--profiles") o.profiles = next();
+    else if (a == "--participant-profile") o.participant_profile = next();
     else if (a == "--domain") o.domain = std::stoi(next());
     else if (a == "--pingpong") o.pingpong_n = std::stoi(next());
     else if (a == "--duration") o.duration_s = std::stod(next());
@@ -483,10 +491,11 @@ struct BiasSeen {
 
 class Bench {
  public:
-  Bench(int domain, const std::string& profiles) {
+  Bench(int domain, const std::string& profiles, const std::string& participant_profile) {
     rdds::NodeOptions o;
     o.domain_id = domain;
     o.profiles_file = profiles;
+    o.participant_profile = participant_profile;
     o.name = "radreg-bench";
     node_ = std::make_unique<rdds::Node>(o);
     using fdds::TypeSupport;
@@ -692,6 +701,7 @@ int run_pong(const Options& o) {
   rdds::NodeOptions no;
   no.domain_id = o.domain;
   no.profiles_file = o.profiles;
+  no.participant_profile = o.participant_profile;
   no.name = "radreg-bench-pong";
   rdds::Node node(no);
   using fdds::TypeSupport;
@@ -732,7 +742,9 @@ class Daemon {
     {
       std::ofstream f(cfg);
       f << "{ \"instance\": \"" << instance_ << "\", \"dds\": { \"domain_id\": " << env.opt.domain
-        << ", \"profiles_file\": \"" << env.opt.profiles << "\" }, \"radars\": [";
+        << ", \"profiles_file\": \"" << env.opt.profiles << "\"";
+      if (!env.opt.participant_profile.empty()) f << ", \"participant_profile\": \"" << env.opt.participant_profile << "\"";
+      f << " }, \"radars\": [";
       for (std::size_t i = 0; i < sites.size(); ++i) f << (i ? ", " : "") << radar_json(static_cast<int>(i + 1), sites[i]);
       f << "], \"input\": { \"time_reference\": \"data\" }";
       if (!extra_bias.empty()) f << ", \"bias\": { " << extra_bias << " }";
@@ -901,7 +913,8 @@ std::optional<DdsFigures> section_dds(Env& env, Bench& b) {
   std::cout << "\n== bare DDS round trip: RadarPlot ping-pong with a child process (loopback UDP, reliable, "
                "radregd's QoS)\n";
   const std::string self = fs::read_symlink("/proc/self/exe").string();
-  Child pong({self, "--pong", "--domain", std::to_string(env.opt.domain), "--profiles", env.opt.profiles},
+  Child pong({self, "--pong", "--domain", std::to_string(env.opt.domain), "--profiles", env.opt.profiles,
+              "--participant-profile", env.opt.participant_profile},
              (env.tmp / "pong.log").string());
   if (!b.wait_pong_peer(std::chrono::seconds(15))) {
     std::cout << "  the pong process did not match within 15 s (log " << (env.tmp / "pong.log").string() << ")\n";
@@ -1265,7 +1278,10 @@ int main(int argc, char** argv) {
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&now));
   std::cout << "radreg-bench " << (opt.quick ? "(quick) " : "") << date << "\n";
   print_machine();
-  std::cout << "build: " << opt.build_dir << "; DDS domain " << opt.domain << ", profile " << opt.profiles << "\n";
+  std::cout << "build: " << opt.build_dir << "; DDS domain " << opt.domain << ", profile " << opt.profiles << " ("
+            << (opt.participant_profile.empty() ? "no participant profile named: Fast DDS built-in transports"
+                                                : "participant profile " + opt.participant_profile)
+            << ")\n";
   std::cout.flush();
 
   int rc = 0;
@@ -1274,7 +1290,7 @@ int main(int argc, char** argv) {
     if (need_dds && !fs::exists(env.radregd) && !(opt.only == "dds"))
       throw std::runtime_error("no radregd at " + env.radregd + " (build it, or give --build-dir)");
     std::unique_ptr<Bench> bench;
-    if (need_dds) bench = std::make_unique<Bench>(opt.domain, opt.profiles);
+    if (need_dds) bench = std::make_unique<Bench>(opt.domain, opt.profiles, opt.participant_profile);
     std::optional<DdsFigures> dds_fig;
     if (want("dds") || opt.only == "daemon") dds_fig = section_dds(env, *bench);
     std::cout.flush();
