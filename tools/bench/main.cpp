@@ -143,6 +143,7 @@ class Child {
     posix_spawn_file_actions_init(&fa);
     posix_spawn_file_actions_addopen(&fa, 1, log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&fa, 1, 2);
+    posix_spawn_file_actions_addclosefrom_np(&fa, 3);  // not this process's DDS sockets
     posix_spawnattr_t at;
     posix_spawnattr_init(&at);
     sigset_t none;
@@ -720,6 +721,7 @@ int run_pong(const Options& o) {
 
 struct Env {
   Options opt;
+  std::string bench_profiles;  ///< this process's own profile: opt.profiles with large UDP socket buffers
   std::string radregd;
   fs::path tmp;
   int daemon_runs = 0;
@@ -1214,6 +1216,25 @@ void section_lib(Env& env) {
 
 // ------------------------------------------------------------------------------------------------
 
+/// The measuring side must not be what drops: this process's participant uses the same profile
+/// with 4 MiB UDP socket buffers (the usual net.core.rmem_max) instead of the 208 KiB default,
+/// which its FilteredTrack receive overflows at a few thousand samples/s on a loaded 2-core VM.
+/// radregd and the ping-pong partner keep the profile as it is.
+constexpr int kBenchSocketBuffer = 4 << 20;
+std::string measuring_profile(const std::string& profiles, const fs::path& tmp) {
+  std::ifstream in(profiles);
+  std::string xml((std::istreambuf_iterator<char>(in)), {});
+  const std::string end = "</transport_descriptor>";
+  const std::string add = "<sendBufferSize>" + std::to_string(kBenchSocketBuffer) + "</sendBufferSize><receiveBufferSize>" +
+                          std::to_string(kBenchSocketBuffer) + "</receiveBufferSize>";
+  if (xml.find("BufferSize>") != std::string::npos || xml.find(end) == std::string::npos) return profiles;
+  for (std::size_t at = xml.find(end); at != std::string::npos; at = xml.find(end, at + add.size() + end.size()))
+    xml.insert(at, add);
+  const fs::path out = tmp / "bench-profile.xml";
+  std::ofstream(out) << xml;
+  return out.string();
+}
+
 std::string source_dir_of(const std::string& build_dir) {
   std::ifstream in(fs::path(build_dir) / "CMakeCache.txt");
   std::string line;
@@ -1270,6 +1291,7 @@ int main(int argc, char** argv) {
   env.radregd = (fs::path(opt.build_dir) / "daemon" / "radregd").string();
   env.tmp = fs::temp_directory_path() / ("radreg-bench-" + std::to_string(getpid()));
   fs::create_directories(env.tmp);
+  env.bench_profiles = measuring_profile(opt.profiles, env.tmp);
   const auto want = [&](const char* s) { return opt.only.empty() || opt.only == s; };
   const auto t_start = Clock::now();
 
@@ -1281,7 +1303,8 @@ int main(int argc, char** argv) {
   std::cout << "build: " << opt.build_dir << "; DDS domain " << opt.domain << ", profile " << opt.profiles << " ("
             << (opt.participant_profile.empty() ? "no participant profile named: Fast DDS built-in transports"
                                                 : "participant profile " + opt.participant_profile)
-            << ")\n";
+            << "); radreg-bench's own participant: the same with " << (kBenchSocketBuffer >> 20)
+            << " MiB UDP socket buffers\n";
   std::cout.flush();
 
   int rc = 0;
@@ -1290,7 +1313,7 @@ int main(int argc, char** argv) {
     if (need_dds && !fs::exists(env.radregd) && !(opt.only == "dds"))
       throw std::runtime_error("no radregd at " + env.radregd + " (build it, or give --build-dir)");
     std::unique_ptr<Bench> bench;
-    if (need_dds) bench = std::make_unique<Bench>(opt.domain, opt.profiles, opt.participant_profile);
+    if (need_dds) bench = std::make_unique<Bench>(opt.domain, env.bench_profiles, opt.participant_profile);
     std::optional<DdsFigures> dds_fig;
     if (want("dds") || opt.only == "daemon") dds_fig = section_dds(env, *bench);
     std::cout.flush();
