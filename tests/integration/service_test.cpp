@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 
 #include <nlohmann/json.hpp>
 
@@ -39,7 +40,24 @@ TEST(Service, BadSamplesAreCountedByReasonAndDropped) {
   Process daemon({kBin + "/daemon/radregd", "--config", cfg}, run.log("radregd"));
   Probe probe(run.domain, run.profiles);
   ASSERT_TRUE(probe.wait_daemon(10s));
-  const double now = wall_now();
+  // Handshake: the writer side matches before the daemon's reader has matched it, and a volatile
+  // reader drops what came before its match. Send good plots until one comes back filtered, and
+  // count everything below relative to the counters after the handshake.
+  double now = wall_now();
+  std::uint64_t hs = 0;
+  ASSERT_TRUE(Probe::eventually([&] {
+    probe.publish(plot(1, 500, now + 0.01 * static_cast<double>(hs++), 50000, 10, 1));
+    return !probe.tracks().empty();
+  }, 10s));
+  ASSERT_TRUE(Probe::eventually([&] { return probe.counter("plot.received") != ~0ULL; }, 5s));
+  const auto n0 = [&] {
+    std::map<std::string, std::uint64_t> m;
+    Probe::eventually([&] { return probe.counter("track.published") == probe.tracks().size(); }, 5s);
+    for (const char* k : {"plot.received", "plot.accepted", "track.published", "adsb.received"}) m[k] = probe.counter(k);
+    return m;
+  }();
+  const std::size_t tracks0 = probe.tracks().size();
+  now = wall_now();
   const double nan = std::nan("");
   probe.publish(plot(1, 1, now, nan, 10, 1));             // non_finite
   probe.publish(plot(1, 1, now, -5000, 10, 1));           // range
@@ -59,8 +77,9 @@ TEST(Service, BadSamplesAreCountedByReasonAndDropped) {
   a.position = {47.0, 8.0, 1e6};
   probe.publish(a);                                       // position
   probe.publish(plot(1, 1, now, 50000, 10, 1));           // good
-  ASSERT_TRUE(Probe::eventually([&] { return probe.counter("plot.received") == 9 && probe.counter("adsb.received") == 2; }, 10s))
-      << "status never showed the samples";
+  ASSERT_TRUE(Probe::eventually([&] {
+    return probe.counter("plot.received") == n0.at("plot.received") + 9 && probe.counter("adsb.received") == n0.at("adsb.received") + 2;
+  }, 10s)) << "status never showed the samples";
   EXPECT_EQ(probe.counter("plot.rejected.non_finite"), 1u);
   EXPECT_EQ(probe.counter("plot.rejected.range"), 1u);
   EXPECT_EQ(probe.counter("plot.rejected.azimuth"), 2u);
@@ -68,11 +87,11 @@ TEST(Service, BadSamplesAreCountedByReasonAndDropped) {
   EXPECT_EQ(probe.counter("plot.rejected.time_past"), 1u);
   EXPECT_EQ(probe.counter("plot.rejected.unknown_sensor"), 1u);
   EXPECT_EQ(probe.counter("plot.rejected.no_track_number"), 1u);
-  EXPECT_EQ(probe.counter("plot.accepted"), 1u);
+  EXPECT_EQ(probe.counter("plot.accepted"), n0.at("plot.accepted") + 1);
   EXPECT_EQ(probe.counter("adsb.rejected.non_finite"), 1u);
   EXPECT_EQ(probe.counter("adsb.rejected.position"), 1u);
-  EXPECT_EQ(probe.counter("track.published"), 1u);
-  ASSERT_TRUE(Probe::eventually([&] { return probe.tracks().size() == 1; }, 5s));
+  EXPECT_EQ(probe.counter("track.published"), n0.at("track.published") + 1);
+  ASSERT_TRUE(Probe::eventually([&] { return probe.tracks().size() == tracks0 + 1; }, 5s));
   EXPECT_TRUE(daemon.running()) << "radregd died on bad input";
   // radreg-mon sees the live daemon and reports the same counters
   Process mon(cat({kBin + "/tools/radreg-mon", "--once", "--json", "--timeout", "10"}, run.dds_args()), run.log("mon"));
@@ -86,7 +105,7 @@ TEST(Service, BadSamplesAreCountedByReasonAndDropped) {
     EXPECT_EQ(j["instances"][0]["instance"], "test");
     EXPECT_EQ(j["instances"][0]["counters"]["plot.rejected.azimuth"], 2);
     EXPECT_EQ(j["instances"][0]["sensors"][0]["sensor"], 1);
-    EXPECT_EQ(j["instances"][0]["sensors"][0]["tracks"], 1);
+    EXPECT_EQ(j["instances"][0]["sensors"][0]["tracks"], 2);  // the handshake's track and the good plot's
   }
   daemon.signal(SIGTERM);
   EXPECT_EQ(daemon.wait_exit(20s), 0);

@@ -281,6 +281,9 @@ int main(int argc, char** argv) {
         std::cerr << "radreg-sim: no reader matched within 30 s (is radregd running on domain " << domain << "?)\n";
         return 3;
       }
+      // The writer sees the match before the reader has matched the writer, and a volatile
+      // reader drops what arrives before its own match: give discovery a moment to settle.
+      std::this_thread::sleep_for(std::chrono::milliseconds(300));
     }
     const auto wall0 = std::chrono::steady_clock::now();
     const double t_first = evs.empty() ? 0.0 : evs.front().t;
