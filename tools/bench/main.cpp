@@ -270,6 +270,7 @@ struct TrafficConfig {
   int adsb_every = 10;           ///< every n-th slot also broadcasts ADS-B
   double adsb_period_s = 2.0;
   double lifetime_s = 1200.0;    ///< a slot's straight line lasts this long (then a new track)
+  double no_end_s = 0.0;         ///< no straight line ends in the first no_end_s of data time
   Time t0 = 1.7e9;
   std::uint64_t seed = 1;
 };
@@ -279,8 +280,12 @@ class Traffic {
   explicit Traffic(TrafficConfig c) : c_(std::move(c)), rng_(c_.seed) {
     for (const auto& s : c_.sites) frames_.emplace_back(s);
     slots_.resize(static_cast<std::size_t>(c_.tracks));
-    for (std::size_t i = 0; i < slots_.size(); ++i) slots_[i].off = c_.lifetime_s * frac(0.6180339887 * static_cast<double>(i + 1));
-    n_adsb_ = (c_.tracks + c_.adsb_every - 1) / c_.adsb_every;
+    for (std::size_t i = 0; i < slots_.size(); ++i) slots_[i].off = (c_.lifetime_s - c_.no_end_s) * frac(0.6180339887 * static_cast<double>(i + 1));
+    // every adsb_every-th track of each radar (slot s is radar s % radars' track s / radars)
+    const int radars = static_cast<int>(c_.sites.size());
+    for (int s = 0; s < c_.tracks; ++s)
+      if ((s / radars) % c_.adsb_every == 0) adsb_slots_.push_back(s);
+    n_adsb_ = static_cast<int>(adsb_slots_.size());
   }
   const TrafficConfig& config() const { return c_; }
   int adsb_aircraft() const { return n_adsb_; }
@@ -318,7 +323,7 @@ class Traffic {
 
   AdsbReport adsb(std::uint64_t m) {
     const int a = static_cast<int>(m % static_cast<std::uint64_t>(n_adsb_));
-    const int s = a * c_.adsb_every;
+    const int s = adsb_slots_[static_cast<std::size_t>(a)];
     const Time t = adsb_time(m);
     Slot& sl = at(s, t);
     const RadarFrame& f = frames_[static_cast<std::size_t>(s) % frames_.size()];
@@ -370,6 +375,7 @@ class Traffic {
   TrafficConfig c_;
   std::vector<RadarFrame> frames_;
   std::vector<Slot> slots_;
+  std::vector<int> adsb_slots_;
   int n_adsb_ = 1;
   std::mt19937_64 rng_;
   std::normal_distribution<double> n_{0.0, 1.0};
@@ -912,8 +918,9 @@ struct DdsFigures {
 };
 
 std::optional<DdsFigures> section_dds(Env& env, Bench& b) {
-  std::cout << "\n== bare DDS round trip: RadarPlot ping-pong with a child process (loopback UDP, reliable, "
-               "radregd's QoS)\n";
+  std::cout << "\n== bare DDS round trip: RadarPlot ping-pong with a child process (radregd's QoS and profile; "
+               "Fast DDS 2.9 delivers bounded types between processes of one host by data-sharing, with "
+               "ACKNACKs over the profile's UDP)\n";
   const std::string self = fs::read_symlink("/proc/self/exe").string();
   Child pong({self, "--pong", "--domain", std::to_string(env.opt.domain), "--profiles", env.opt.profiles,
               "--participant-profile", env.opt.participant_profile},
@@ -1108,16 +1115,18 @@ void section_throughput(Env& env, Bench& b) {
 // --- memory
 
 void section_memory(Env& env, Bench& b) {
-  const double window_s = env.opt.quick ? 240.0 : 1200.0;
+  // paced below the sustained rate so that radregd takes everything (the window fills with all of it)
+  const double window_s = env.opt.quick ? 120.0 : 1200.0;
   const double data_s = window_s + 120.0;
-  const double rate = 10000.0;
+  const double rate = 4000.0;
   TrafficConfig c;
   for (int r = 0; r < 10; ++r) c.sites.push_back(Geodetic{46.3 + 1.4 * (r / 5), 6.2 + 2.0 * (r % 5), 500.0});
   c.tracks = 4000;
   c.adsb_every = 4;
   c.adsb_period_s = 2.0;
   c.seed = 11;
-  c.lifetime_s = std::max(1200.0, data_s + 300.0);  // no track ends during the run: 4000 live tracks
+  c.lifetime_s = std::max(1200.0, data_s + 300.0);
+  c.no_end_s = data_s;  // no track ends during the run: 4000 live tracks
   Traffic tr(c);
   const auto n = static_cast<std::uint64_t>(data_s * tr.plot_data_rate());
   std::cout << "\n== memory: radregd with " << c.tracks << " tracks over " << c.sites.size() << " radars, ADS-B for "
@@ -1143,13 +1152,15 @@ void section_memory(Env& env, Bench& b) {
   std::uint64_t points = 0;
   double span = 0;
   const auto bs = b.biases();
+  std::string ids;
   for (const auto& [id, x] : bs) {
     points += x.points;
     span = std::max(span, x.to - x.from);
+    ids += (ids.empty() ? "" : ",") + std::to_string(id);
   }
   std::cout << "  radregd VmHWM (peak RSS): " << fmt(full.hwm_mb, 1) << " MiB (VmRSS now " << fmt(full.rss_mb, 1)
             << " MiB; after start-up, before data: " << fmt(idle.hwm_mb, 1) << " MiB)\n";
-  std::cout << "  live tracks " << tracks << ", associated " << assoc << "; last BiasEstimates: " << bs.size() << " radars, "
+  std::cout << "  live tracks " << tracks << ", associated " << assoc << "; last BiasEstimates: " << bs.size() << " radars (" << ids << "), "
             << points << " pairs in all, longest window " << fmt(span, 0) << " s; plot.received " << b.counter("plot.received")
             << " of " << s.plots << ", adsb.received " << b.counter("adsb.received") << " of " << s.adsb
             << ", FilteredTracks lost " << f.lost << ", achieved " << fmt(s.achieved, 0) << " plots/s, p50 "
