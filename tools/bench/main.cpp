@@ -130,6 +130,7 @@ bool parse(int argc, char** argv, Options& o) {
 // ------------------------------------------------------------------------------------------------
 // child processes
 
+std::atomic<bool> g_problem{false};  ///< something failed: keep the temporary folder
 std::mutex g_children_mu;
 std::vector<pid_t> g_children;  ///< killed on SIGINT/SIGTERM of the bench
 
@@ -576,7 +577,8 @@ class Bench {
         std::lock_guard lk(mu_);
         st = status_.has_value();
       }
-      if (a.current_count == 1 && b.current_count == 1 && c.current_count == 1 && st) return true;
+      // >= 1: a radregd killed before may still count until its DDS lease expires
+      if (a.current_count >= 1 && b.current_count >= 1 && c.current_count >= 1 && st) return true;
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     return false;
@@ -771,7 +773,13 @@ class Daemon {
   bool running() { return child_->running(); }
   void stop() {
     if (!child_) return;
-    child_->stop();
+    const auto t0 = Clock::now();
+    if (!child_->stop()) {
+      std::cout << "  (radregd did not stop within 20 s of SIGTERM: killed; log " << log_ << ")\n";
+      g_problem = true;
+    } else if (seconds_since(t0) > 2.0) {
+      std::cout << "  (radregd took " << fmt(seconds_since(t0), 1) << " s to stop after SIGTERM)\n";
+    }
     child_.reset();
     bench_->wait_no_daemon(std::chrono::seconds(5));
   }
@@ -1091,6 +1099,7 @@ void section_throughput(Env& env, Bench& b) {
       o = sustained(env, b, rate, dur);
     } catch (const std::exception& e) {
       std::cout << "  " << fmt(rate, 0) << ": " << e.what() << "\n";
+      g_problem = true;
       return false;
     }
     std::cout << "  " << pad(fmt(o.rate, 0), 9) << rpad(fmt(o.achieved, 0), 9)
@@ -1341,8 +1350,9 @@ int main(int argc, char** argv) {
     rc = 1;
   }
   std::cout << "\n(total " << fmt(seconds_since(t_start), 0) << " s";
-  if (opt.keep || rc != 0) std::cout << "; configs and logs in " << env.tmp.string();
+  const bool keep = opt.keep || rc != 0 || g_problem;
+  if (keep) std::cout << "; configs and logs in " << env.tmp.string();
   std::cout << ")\n";
-  if (!opt.keep && rc == 0) fs::remove_all(env.tmp);
+  if (!keep) fs::remove_all(env.tmp);
   return rc;
 }
