@@ -1,3 +1,4 @@
+#include "types/random.hpp"
 #include "association/kmedoids.hpp"
 
 #include <algorithm>
@@ -9,17 +10,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// SplitMix64: a small, fully specified generator (identical on every platform and library).
-struct SplitMix64 {
-  std::uint64_t s;
-  std::uint64_t next() {
-    std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  std::size_t below(std::size_t n) { return static_cast<std::size_t>(next() % n); }
-};
 
 struct State {
   const Eigen::Ref<const Eigen::MatrixXd>& d;
@@ -79,11 +69,11 @@ void build_init(State& st, std::size_t k) {
 }
 
 void random_init(State& st, std::size_t k, std::uint64_t seed) {
-  SplitMix64 rng{seed};
+  Rng rng(seed);
   std::vector<std::size_t> idx(st.n);
   std::iota(idx.begin(), idx.end(), 0);
   for (std::size_t i = 0; i < k; ++i) {  // partial Fisher-Yates
-    std::swap(idx[i], idx[i + rng.below(st.n - i)]);
+    std::swap(idx[i], idx[i + rng.index(st.n - i)]);
     st.med.push_back(idx[i]);
   }
 }

@@ -1,3 +1,4 @@
+#include "types/random.hpp"
 #include "errormodel/gmm.hpp"
 
 #include <Eigen/Core>
@@ -15,16 +16,6 @@ namespace {
 
 constexpr double kLog2Pi = 1.8378770664093453;  // ln(2 pi)
 
-struct SplitMix64 {
-  std::uint64_t s;
-  std::uint64_t next() {
-    std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
-};
 
 struct Params {
   Eigen::ArrayXd w, mu, sigma;
@@ -184,7 +175,7 @@ GmmFit fit_gmm(std::span<const double> data, int k_in, const GmmConfig& c) {
   const Eigen::ArrayXd x = Eigen::Map<const Eigen::ArrayXd>(v.data(), static_cast<Eigen::Index>(v.size()));
   const double floor = std::max({c.min_sigma / spread, c.min_sigma_fraction, 1e-9});
 
-  SplitMix64 rng{c.seed * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(k)};
+  Rng rng(c.seed * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(k));
   EmResult best;
   const std::size_t n = v.size();
   for (int r = 0; r < std::max(c.restarts, 1); ++r) {
