@@ -1241,7 +1241,7 @@ void section_lib(Env& env) {
       {"bench_tracking", "BM_(Cv|Imm|EmaImm|AlphaBeta)Update$", "filter update per plot"},
       {"bench_association", "BM_AssociateScan(Ingest)?/(100|500)$", "association per scan (100 / 500 targets)"},
       {"bench_registration", "BM_(EstimateBiasCartesian|EstimateBiasPolar|RigidPipeline|Polar)$",
-       "bias estimation per 100 tracks (~20k pairs)"},
+       "bias estimation per 100 tracks (~17k pairs)"},
       {"bench_asterix", "BM_Decode", "ASTERIX decode per record"},
   };
   for (const auto& mb : micro) {
