@@ -14,6 +14,10 @@
         <!-- unicast discovery finds only this many participants per domain: radregd, the
              simulator, a recorder and monitors fit easily -->
         <maxInitialPeersRange>32</maxInitialPeersRange>
+        <!-- 4 MiB socket buffers (the kernel caps them at net.core.rmem_max / wmem_max): the
+             208 KiB default overflows in bursts of a few thousand samples per second -->
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
       </transport_descriptor>
     </transport_descriptors>
     <participant profile_name="radreg_loopback" is_default_profile="true">

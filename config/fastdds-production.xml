@@ -19,6 +19,10 @@
           <!-- <address>10.0.0.10</address>  the operations LAN interface of this host -->
         </interfaceWhiteList>
         <maxInitialPeersRange>32</maxInitialPeersRange>
+        <!-- 4 MiB socket buffers (the kernel caps them at net.core.rmem_max / wmem_max): the
+             208 KiB default overflows in bursts of a few thousand samples per second -->
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
       </transport_descriptor>
     </transport_descriptors>
     <participant profile_name="radreg_production" is_default_profile="true">

@@ -5,11 +5,35 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastrtps/types/TypesBase.h>
 
+#include <fstream>
+#include <regex>
+#include <sstream>
 #include <thread>
 
 namespace radreg::dds {
 
 using eprosima::fastrtps::types::ReturnCode_t;
+
+std::string default_participant_profile(const std::string& profiles_file) {
+  std::ifstream in(profiles_file);
+  if (!in) throw DdsError("cannot read Fast DDS profiles '" + profiles_file + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string xml = ss.str();
+  for (std::size_t a; (a = xml.find("<!--")) != std::string::npos;) {  // comments may hold example tags
+    const std::size_t b = xml.find("-->", a);
+    xml.erase(a, b == std::string::npos ? std::string::npos : b + 3 - a);
+  }
+  static const std::regex tag(R"(<participant\b([^>]*)>)");
+  static const std::regex is_default(R"(\bis_default_profile\s*=\s*["']true["'])");
+  static const std::regex name(R"(\bprofile_name\s*=\s*["']([^"']+)["'])");
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), tag); it != std::sregex_iterator(); ++it) {
+    const std::string attrs = (*it)[1];
+    std::smatch m;
+    if (std::regex_search(attrs, is_default) && std::regex_search(attrs, m, name)) return m[1];
+  }
+  return {};
+}
 
 Node::Node(const NodeOptions& opt) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
@@ -19,9 +43,18 @@ Node::Node(const NodeOptions& opt) {
   }
   if (opt.domain_id < 0 || opt.domain_id > 232) throw DdsError("domain id must be in 0..232");
   fdds::DomainParticipantQos pqos;
-  if (!opt.participant_profile.empty()) {
-    if (factory->get_participant_qos_from_profile(opt.participant_profile, pqos) != ReturnCode_t::RETCODE_OK)
-      throw DdsError("no participant profile '" + opt.participant_profile + "' in '" + opt.profiles_file + "'");
+  std::string profile = opt.participant_profile;
+  if (profile.empty() && !opt.profiles_file.empty()) {
+    // Fast DDS 2.9 applies a file's is_default_profile only to the file it loads by itself
+    // (FASTRTPS_DEFAULT_PROFILES_FILE), not to one given to load_XML_profiles_file.
+    profile = default_participant_profile(opt.profiles_file);
+    if (profile.empty())
+      throw DdsError("'" + opt.profiles_file +
+                     "' has no participant profile with is_default_profile=\"true\": name one (participant_profile)");
+  }
+  if (!profile.empty()) {
+    if (factory->get_participant_qos_from_profile(profile, pqos) != ReturnCode_t::RETCODE_OK)
+      throw DdsError("no participant profile '" + profile + "' in '" + opt.profiles_file + "'");
   } else {
     factory->get_default_participant_qos(pqos);
   }
@@ -69,6 +102,10 @@ void apply(Qos& q, Stream s, int depth) {
     q.resource_limits().max_samples = 0;
   }
   q.resource_limits().allocated_samples = 100;
+  // No data-sharing: Fast DDS 2.9 would use it by itself between processes of one host, leaves
+  // its segments in /dev/shm, and its listener can spin after an overload (fixed upstream after
+  // 2.9). Same-host speed comes from the profile's SHM transport instead.
+  q.data_sharing().off();
 }
 }  // namespace
 

@@ -33,7 +33,7 @@ class DdsError : public std::runtime_error {
 struct NodeOptions {
   int domain_id = 0;
   std::string profiles_file;        ///< Fast DDS XML profiles; empty: the built-in defaults
-  std::string participant_profile;  ///< profile name in that file; empty: its default profile
+  std::string participant_profile;  ///< profile name in that file; empty: its is_default_profile
   std::string name = "radreg";
 };
 
@@ -42,6 +42,10 @@ enum class Stream {
   kSamples,  ///< input/output sample streams: reliable, volatile, keep-last deep
   kState,    ///< latest value per key (bias, status): reliable, transient-local, keep-last 1
 };
+
+/// The profile_name of the participant profile marked is_default_profile="true" in a Fast DDS
+/// XML file; empty if none. Throws DdsError when the file cannot be read.
+std::string default_participant_profile(const std::string& profiles_file);
 
 class Node {
  public:

@@ -1,5 +1,5 @@
 # Tests that start real processes over DDS. Each test uses its own DDS domain id.
-add_executable(test_integration e2e_test.cpp service_test.cpp asterix_test.cpp)
+add_executable(test_integration e2e_test.cpp service_test.cpp asterix_test.cpp node_test.cpp)
 target_link_libraries(test_integration PRIVATE radreg_tools_common radreg_eval radreg_engine radreg_dds
                       radreg_asterix radreg_asterix_bridge
                       GTest::gtest GTest::gtest_main radreg_warnings)

@@ -74,17 +74,12 @@ struct Options {
   std::string only;          ///< empty: every section
   std::string build_dir;     ///< where radregd and the bench_* programs are
   std::string profiles;      ///< Fast DDS profile (the loopback one)
-  /// participant profile in that file, for this program and radregd. Named explicitly: Fast DDS
-  /// 2.9's load_XML_profiles_file does not make the file's is_default_profile the default
-  /// participant QoS, so an empty name means Fast DDS's built-in transports (SHM + UDP, multicast).
-  std::string participant_profile = "radreg_loopback";
+  /// participant profile in that file, for this program and radregd; empty: the file's default
+  std::string participant_profile;
   int domain = 207;
   int pingpong_n = 5000;
   double duration_s = 0;     ///< sustained-throughput duration per rate (0: 60 s, quick 10 s)
   bool keep = false;         ///< keep the temporary folder (configs, logs)
-  /// Fast DDS data-sharing on this program's endpoints: "auto" (radregd's, Fast DDS's default) or
-  /// "off" (then every sample to and from radregd goes over the profile's transport)
-  std::string data_sharing = "auto";
   // --pong (child) mode
   bool pong = false;
 };
@@ -92,18 +87,16 @@ struct Options {
 void usage() {
   std::cerr << "usage: radreg-bench [--quick] [--only dds|daemon|throughput|memory|lib] [--build-dir DIR]\n"
                "                    [--profiles XML] [--participant-profile NAME] [--domain N] [--pingpong N]\n"
-               "                    [--duration S] [--data-sharing auto|off] [--keep]\n"
+               "                    [--duration S] [--keep]\n"
                "  --quick        shorter runs (throughput 10 s per rate, smaller memory window)\n"
                "  --only S       one section (daemon also runs dds, for the ratio)\n"
                "  --build-dir    the build tree (default: the one this program is in)\n"
                "  --profiles     Fast DDS profile (default: <source>/config/fastdds-loopback.xml)\n"
-               "  --participant-profile  its participant profile, for radreg-bench and radregd (default\n"
-               "                 radreg_loopback; \"\" = none named, i.e. Fast DDS's built-in transports)\n"
+               "  --participant-profile  its participant profile, for radreg-bench and radregd (default:\n"
+               "                 the file's is_default_profile)\n"
                "  --domain       DDS domain (default 207)\n"
                "  --pingpong     round trips of the bare DDS ping-pong (default 5000)\n"
                "  --duration     seconds per rate of the sustained-throughput section (default 60)\n"
-               "  --data-sharing off: this program's endpoints refuse Fast DDS data-sharing, so plots and\n"
-               "                 FilteredTracks go over the profile's UDP (radregd unchanged; default auto)\n"
                "  --keep         keep the temporary folder with configs and radregd logs\n";
 }
 
@@ -123,14 +116,12 @@ bool parse(int argc, char** argv, Options& o) {
     else if (a == "--pingpong") o.pingpong_n = std::stoi(next());
     else if (a == "--duration") o.duration_s = std::stod(next());
     else if (a == "--keep") o.keep = true;
-    else if (a == "--data-sharing") o.data_sharing = next();
     else if (a == "--pong") o.pong = true;
     else if (a == "--help" || a == "-h") { usage(); std::exit(0); }
     else return false;
   }
   static const std::vector<std::string> sections{"", "dds", "daemon", "throughput", "memory", "lib"};
   if (std::find(sections.begin(), sections.end(), o.only) == sections.end()) return false;
-  if (o.data_sharing != "auto" && o.data_sharing != "off") return false;
   return o.domain >= 0 && o.domain <= 232 && o.pingpong_n > 0 && o.duration_s >= 0;
 }
 
@@ -498,41 +489,6 @@ std::unique_ptr<fdds::DataReaderListener> listener(Fn fn) {
   return std::make_unique<Listener<Msg, Fn>>(std::move(fn));
 }
 
-/// radregd's sample-stream QoS (daemon/dds/node.cpp, Stream::kSamples), here with data-sharing
-/// refused (with "auto", this program uses rdds::Node's own writers and readers unchanged).
-template <class Qos>
-void sample_qos_without_data_sharing(Qos& q, int depth, int max_instances) {
-  q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
-  q.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
-  q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-  q.history().depth = depth;
-  q.resource_limits().max_instances = max_instances;
-  q.resource_limits().max_samples_per_instance = depth;
-  q.resource_limits().max_samples = 0;
-  q.resource_limits().allocated_samples = 100;
-  q.data_sharing().off();
-}
-fdds::DataWriter* sample_writer(rdds::Node& node, fdds::Publisher*& pub, fdds::Topic* t, int depth, bool data_sharing) {
-  if (data_sharing) return node.writer(t, rdds::Stream::kSamples, depth);
-  if (!pub) pub = node.participant()->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-  fdds::DataWriterQos q = fdds::DATAWRITER_QOS_DEFAULT;
-  sample_qos_without_data_sharing(q, depth, 20000);
-  q.publish_mode().kind = fdds::SYNCHRONOUS_PUBLISH_MODE;
-  fdds::DataWriter* w = pub ? pub->create_datawriter(t, q) : nullptr;
-  if (!w) throw rdds::DdsError("cannot create a writer on " + t->get_name());
-  return w;
-}
-fdds::DataReader* sample_reader(rdds::Node& node, fdds::Subscriber*& sub, fdds::Topic* t, fdds::DataReaderListener* l,
-                                int depth, bool data_sharing) {
-  if (data_sharing) return node.reader(t, rdds::Stream::kSamples, l, depth);
-  if (!sub) sub = node.participant()->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-  fdds::DataReaderQos q = fdds::DATAREADER_QOS_DEFAULT;
-  sample_qos_without_data_sharing(q, depth, 20000);
-  fdds::DataReader* r = sub ? sub->create_datareader(t, q, l, fdds::StatusMask::data_available()) : nullptr;
-  if (!r) throw rdds::DdsError("cannot create a reader on " + t->get_name());
-  return r;
-}
-
 struct BiasSeen {
   std::uint32_t version = 0, points = 0, tracks = 0;
   double from = 0, to = 0, before = 0, after = 0;
@@ -541,7 +497,7 @@ struct BiasSeen {
 
 class Bench {
  public:
-  Bench(int domain, const std::string& profiles, const std::string& participant_profile, bool data_sharing) {
+  Bench(int domain, const std::string& profiles, const std::string& participant_profile) {
     rdds::NodeOptions o;
     o.domain_id = domain;
     o.profiles_file = profiles;
@@ -557,9 +513,9 @@ class Bench {
     auto* tping = node_->topic(kTopicPing, TypeSupport(new msg::RadarPlotPubSubType()));
     auto* tpong = node_->topic(kTopicPong, TypeSupport(new msg::RadarPlotPubSubType()));
     // the same writers as radreg-sim and the integration probe
-    w_plot_ = sample_writer(*node_, pub_, tp, 5000, data_sharing);
-    w_adsb_ = sample_writer(*node_, pub_, ta, 5000, data_sharing);
-    w_ping_ = sample_writer(*node_, pub_, tping, 5000, data_sharing);
+    w_plot_ = node_->writer(tp, rdds::Stream::kSamples, 5000);
+    w_adsb_ = node_->writer(ta, rdds::Stream::kSamples, 5000);
+    w_ping_ = node_->writer(tping, rdds::Stream::kSamples, 5000);
     l_track_ = listener<msg::FilteredTrack>([this](const msg::FilteredTrack& m) { matcher.received(m, now_ns()); });
     l_status_ = listener<msg::DaemonStatus>([this](const msg::DaemonStatus& m) { on_status(m); });
     l_bias_ = listener<msg::BiasEstimate>([this](const msg::BiasEstimate& m) { on_bias(m); });
@@ -584,14 +540,14 @@ class Bench {
       q.resource_limits().max_samples_per_instance = 64;
       q.resource_limits().max_samples = 0;
       q.resource_limits().allocated_samples = 100;
-      if (!data_sharing) q.data_sharing().off();
+      q.data_sharing().off();  // as every radreg endpoint (daemon/dds/node.cpp)
       sub_ = node_->participant()->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
       r_track_ = sub_ ? sub_->create_datareader(tt, q, l_track_.get(), fdds::StatusMask::data_available()) : nullptr;
       if (!r_track_) throw rdds::DdsError("cannot create the FilteredTrack reader");
     }
     r_status_ = node_->reader(ts, rdds::Stream::kState, l_status_.get());
     node_->reader(tb, rdds::Stream::kState, l_bias_.get());
-    r_pong_ = sample_reader(*node_, sub_, tpong, l_pong_.get(), 5000, data_sharing);
+    r_pong_ = node_->reader(tpong, rdds::Stream::kSamples, l_pong_.get(), 5000);
   }
   ~Bench() { node_.reset(); }
 
@@ -719,7 +675,6 @@ class Bench {
 
   std::unique_ptr<rdds::Node> node_;
   fdds::Subscriber* sub_ = nullptr;
-  fdds::Publisher* pub_ = nullptr;
   fdds::DataWriter* w_plot_ = nullptr;
   fdds::DataWriter* w_adsb_ = nullptr;
   fdds::DataWriter* w_ping_ = nullptr;
@@ -760,12 +715,9 @@ int run_pong(const Options& o) {
   using fdds::TypeSupport;
   auto* tping = node.topic(kTopicPing, TypeSupport(new msg::RadarPlotPubSubType()));
   auto* tpong = node.topic(kTopicPong, TypeSupport(new msg::RadarPlotPubSubType()));
-  const bool ds = o.data_sharing == "auto";
-  fdds::Publisher* pub = nullptr;
-  fdds::Subscriber* sub = nullptr;
-  fdds::DataWriter* w = sample_writer(node, pub, tpong, 5000, ds);
+  fdds::DataWriter* w = node.writer(tpong, rdds::Stream::kSamples, 5000);
   auto l = listener<msg::RadarPlot>([w](const msg::RadarPlot& m) { w->write(const_cast<msg::RadarPlot*>(&m)); });
-  sample_reader(node, sub, tping, l.get(), 5000, ds);
+  node.reader(tping, rdds::Stream::kSamples, l.get(), 5000);
   int sig = 0;
   sigwait(&set, &sig);
   return 0;
@@ -776,7 +728,6 @@ int run_pong(const Options& o) {
 
 struct Env {
   Options opt;
-  std::string bench_profiles;  ///< this process's own profile: opt.profiles with large UDP socket buffers
   std::string radregd;
   fs::path tmp;
   int daemon_runs = 0;
@@ -974,13 +925,10 @@ struct DdsFigures {
 
 std::optional<DdsFigures> section_dds(Env& env, Bench& b) {
   std::cout << "\n== bare DDS round trip: RadarPlot ping-pong with a child process (radregd's QoS and profile; "
-            << (env.opt.data_sharing == "auto"
-                    ? "Fast DDS 2.9 delivers bounded types between processes of one host by data-sharing, with "
-                      "ACKNACKs over the profile's UDP)\n"
-                    : "data-sharing off: samples over the profile's UDP)\n");
+            << "no data-sharing)\n";
   const std::string self = fs::read_symlink("/proc/self/exe").string();
   Child pong({self, "--pong", "--domain", std::to_string(env.opt.domain), "--profiles", env.opt.profiles,
-              "--participant-profile", env.opt.participant_profile, "--data-sharing", env.opt.data_sharing},
+              "--participant-profile", env.opt.participant_profile},
              (env.tmp / "pong.log").string());
   if (!b.wait_pong_peer(std::chrono::seconds(15))) {
     std::cout << "  the pong process did not match within 15 s (log " << (env.tmp / "pong.log").string() << ")\n";
@@ -1285,25 +1233,6 @@ void section_lib(Env& env) {
 
 // ------------------------------------------------------------------------------------------------
 
-/// The measuring side must not be what drops: this process's participant uses the same profile
-/// with 4 MiB UDP socket buffers (the usual net.core.rmem_max) instead of the 208 KiB default,
-/// which its FilteredTrack receive overflows at a few thousand samples/s on a loaded 2-core VM.
-/// radregd and the ping-pong partner keep the profile as it is.
-constexpr int kBenchSocketBuffer = 4 << 20;
-std::string measuring_profile(const std::string& profiles, const fs::path& tmp) {
-  std::ifstream in(profiles);
-  std::string xml((std::istreambuf_iterator<char>(in)), {});
-  const std::string end = "</transport_descriptor>";
-  const std::string add = "<sendBufferSize>" + std::to_string(kBenchSocketBuffer) + "</sendBufferSize><receiveBufferSize>" +
-                          std::to_string(kBenchSocketBuffer) + "</receiveBufferSize>";
-  if (xml.find("BufferSize>") != std::string::npos || xml.find(end) == std::string::npos) return profiles;
-  for (std::size_t at = xml.find(end); at != std::string::npos; at = xml.find(end, at + add.size() + end.size()))
-    xml.insert(at, add);
-  const fs::path out = tmp / "bench-profile.xml";
-  std::ofstream(out) << xml;
-  return out.string();
-}
-
 std::string source_dir_of(const std::string& build_dir) {
   std::ifstream in(fs::path(build_dir) / "CMakeCache.txt");
   std::string line;
@@ -1360,7 +1289,6 @@ int main(int argc, char** argv) {
   env.radregd = (fs::path(opt.build_dir) / "daemon" / "radregd").string();
   env.tmp = fs::temp_directory_path() / ("radreg-bench-" + std::to_string(getpid()));
   fs::create_directories(env.tmp);
-  env.bench_profiles = measuring_profile(opt.profiles, env.tmp);
   const auto want = [&](const char* s) { return opt.only.empty() || opt.only == s; };
   const auto t_start = Clock::now();
 
@@ -1370,10 +1298,9 @@ int main(int argc, char** argv) {
   std::cout << "radreg-bench " << (opt.quick ? "(quick) " : "") << date << "\n";
   print_machine();
   std::cout << "build: " << opt.build_dir << "; DDS domain " << opt.domain << ", profile " << opt.profiles << " ("
-            << (opt.participant_profile.empty() ? "no participant profile named: Fast DDS built-in transports"
+            << (opt.participant_profile.empty() ? "its default participant profile"
                                                 : "participant profile " + opt.participant_profile)
-            << "); radreg-bench's own participant: the same with " << (kBenchSocketBuffer >> 20)
-            << " MiB UDP socket buffers; its data-sharing: " << opt.data_sharing << "\n";
+            << ")\n";
   std::cout.flush();
 
   int rc = 0;
@@ -1382,7 +1309,7 @@ int main(int argc, char** argv) {
     if (need_dds && !fs::exists(env.radregd) && !(opt.only == "dds"))
       throw std::runtime_error("no radregd at " + env.radregd + " (build it, or give --build-dir)");
     std::unique_ptr<Bench> bench;
-    if (need_dds) bench = std::make_unique<Bench>(opt.domain, env.bench_profiles, opt.participant_profile, opt.data_sharing == "auto");
+    if (need_dds) bench = std::make_unique<Bench>(opt.domain, opt.profiles, opt.participant_profile);
     std::optional<DdsFigures> dds_fig;
     if (want("dds") || opt.only == "daemon") dds_fig = section_dds(env, *bench);
     std::cout.flush();
