@@ -14,9 +14,10 @@
         <!-- unicast discovery finds only this many participants per domain: radregd, the
              simulator, a recorder and monitors fit easily -->
         <maxInitialPeersRange>32</maxInitialPeersRange>
-        <!-- 4 MiB socket buffers (the kernel caps them at net.core.rmem_max / wmem_max): the
-             208 KiB default overflows in bursts of a few thousand samples per second -->
-        <sendBufferSize>4194304</sendBufferSize>
+        <!-- 4 MiB receive buffers (the kernel caps them at net.core.rmem_max): the 208 KiB
+             default overflows in bursts of a few thousand samples per second. The send buffer
+             stays at the default: a 4 MiB one made the round trip 4-5 times slower
+             (radreg-bench, 77 -> 363 us p50, on Fast DDS 2.9 over loopback). -->
         <receiveBufferSize>4194304</receiveBufferSize>
       </transport_descriptor>
     </transport_descriptors>

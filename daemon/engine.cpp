@@ -121,10 +121,13 @@ bool RadarEngine::on_plot(const RadarPlot& p, FilteredTrack& out, Reject& reject
   }
   track_count_.store(tracks_.size(), std::memory_order_relaxed);
 
+  bool kept;
   {
     std::lock_guard lk(inbox_mu_);
-    if (inbox_plots_.size() < bias_cfg_.max_window_plots) inbox_plots_.push_back(p);
+    kept = inbox_plots_.size() < bias_cfg_.max_window_plots;
+    if (kept) inbox_plots_.push_back(p);
   }
+  if (!kept) inbox_dropped_.fetch_add(1, std::memory_order_relaxed);
   new_plots_.fetch_add(1, std::memory_order_relaxed);
   reject = Reject::kNone;
   return true;
@@ -141,10 +144,13 @@ FilterSettings RadarEngine::filter_settings() const {
 }
 
 void RadarEngine::on_adsb(const AdsbReport& a) {
+  bool kept;
   {
     std::lock_guard lk(inbox_mu_);
-    if (inbox_adsb_.size() < 20 * bias_cfg_.max_window_plots) inbox_adsb_.push_back(a);
+    kept = inbox_adsb_.size() < 20 * bias_cfg_.max_window_plots;
+    if (kept) inbox_adsb_.push_back(a);
   }
+  if (!kept) inbox_dropped_.fetch_add(1, std::memory_order_relaxed);
   if (a.time > latest_adsb_.load(std::memory_order_relaxed)) latest_adsb_.store(a.time, std::memory_order_relaxed);
 }
 
@@ -156,8 +162,12 @@ void RadarEngine::count(const std::vector<AssociationEvent>& events) {
 }
 
 void RadarEngine::drain_inbox() {
-  std::vector<RadarPlot> plots;
-  std::vector<AdsbReport> adsb;
+  // double buffers: the hot path gets back cleared vectors with their capacity, so that appending
+  // to the inbox does not allocate once the rate is steady
+  std::vector<RadarPlot>& plots = drained_plots_;
+  std::vector<AdsbReport>& adsb = drained_adsb_;
+  plots.clear();
+  adsb.clear();
   {
     std::lock_guard lk(inbox_mu_);
     plots.swap(inbox_plots_);

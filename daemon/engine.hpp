@@ -66,8 +66,14 @@ class RadarEngine {
   /// Adds a validated ADS-B report to the sliding window.
   void on_adsb(const AdsbReport& a);
 
-  /// Worker: association + estimation + guard on a copy of the window; installs on success.
+  /// Worker: feeds the plots and ADS-B received since the last call to the associator (the
+  /// matched pairs join the sliding window). Cheap: its cost follows the input rate.
+  void associate() { drain_inbox(); }
+  /// Worker: associate(), then estimation + guard on a copy of the window; installs on success.
   WorkerResult recompute_bias();
+  /// Plots and ADS-B reports dropped because the worker had not taken the previous ones yet
+  /// (the inbox holds at most bias.max_window_plots plots and 20 times as many reports).
+  std::uint64_t inbox_dropped() const { return inbox_dropped_.load(std::memory_order_relaxed); }
   /// Plots added to the window since the last recompute_bias.
   std::size_t new_plots() const { return new_plots_.load(std::memory_order_relaxed); }
 
@@ -113,11 +119,14 @@ class RadarEngine {
   std::vector<RadarPlot> inbox_plots_;
   std::vector<AdsbReport> inbox_adsb_;
   std::atomic<std::size_t> new_plots_{0};
+  std::atomic<std::uint64_t> inbox_dropped_{0};
   std::atomic<std::uint64_t> assoc_started_{0};
   std::array<std::atomic<std::uint64_t>, 5> assoc_ended_{};
   void count(const std::vector<AssociationEvent>& events);
 
   // worker state: association and the sliding window of matched pairs
+  std::vector<RadarPlot> drained_plots_;
+  std::vector<AdsbReport> drained_adsb_;
   Associator associator_;
   std::deque<MatchedPair> pairs_;
   RegistrationConfig reg_cfg_;

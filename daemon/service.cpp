@@ -1,6 +1,8 @@
 #include "service.hpp"
 
+#include <sys/resource.h>
 #include <systemd/sd-daemon.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <csignal>
@@ -38,23 +40,6 @@ std::unique_ptr<dds::fdds::DataReaderListener> take_all(Fn fn) {
   return std::make_unique<TakeAll<Msg, Fn>>(std::move(fn));
 }
 }  // namespace
-
-void LatencyRecorder::add(double us) {
-  std::lock_guard lk(mu_);
-  if (v_.size() < 1000000) v_.push_back(us);
-}
-
-std::array<double, 3> LatencyRecorder::take() {
-  std::vector<double> v;
-  {
-    std::lock_guard lk(mu_);
-    v.swap(v_);
-  }
-  if (v.empty()) return {0, 0, 0};
-  std::sort(v.begin(), v.end());
-  auto q = [&](double p) { return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))]; };
-  return {q(0.5), q(0.99), v.back()};
-}
 
 Service::Service(DaemonConfig cfg) : cfg_(std::move(cfg)) {
   live_.store(live_from(cfg_));
@@ -153,7 +138,6 @@ void Service::on_plot(const msg::RadarPlot& m, double received_unix_s, std::chro
   dds::to_msg(ft, received_unix_s, out);
   if (w_track_->write(&out)) tracks_published_.fetch_add(1, std::memory_order_relaxed);
   latency_.add(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-  if (it->second->engine->new_plots() >= live->min_new_pairs) worker_cv_.notify_one();
 }
 
 void Service::on_adsb(const msg::AdsbReport& m) {
@@ -166,22 +150,40 @@ void Service::on_adsb(const msg::AdsbReport& m) {
   note_time(a.time);
 }
 
+namespace {
+/// The worker yields the CPU to the hot path (the listener threads) when both want it.
+constexpr int kWorkerNice = 5;
+void lower_this_thread_priority() {
+  errno = 0;
+  const int base = getpriority(PRIO_PROCESS, 0);
+  if (errno == 0 && setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), std::min(19, base + kWorkerNice)) != 0)
+    log::warn("cannot lower the bias worker's priority; it competes with the hot path");
+}
+}  // namespace
+
 void Service::worker_loop() {
+  lower_this_thread_priority();
   std::map<SensorId, std::chrono::steady_clock::time_point> last;
   while (!stop_) {
     const auto live = live_.load(std::memory_order_acquire);
-    const auto interval = std::chrono::duration<double>(live->recompute_interval_s);
+    const auto interval = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(live->recompute_interval_s));
     worker_heartbeat_ns_ = std::chrono::steady_clock::now().time_since_epoch().count();
     {
       std::unique_lock lk(worker_mu_);
-      worker_cv_.wait_for(lk, std::chrono::duration_cast<std::chrono::milliseconds>(interval) / 4);
+      worker_cv_.wait_for(lk, std::min<std::chrono::steady_clock::duration>(interval / 4, std::chrono::milliseconds(250)));
     }
     if (stop_) break;
     for (auto& [id, radar] : radars_) {
       RadarEngine& e = *radar->engine;
+      // Association keeps up with the input at every wake-up; the estimate (whose cost grows with
+      // the window, not with the input rate) runs once per interval, or after min_new_pairs new
+      // plots but then at most every quarter interval, whatever the input rate.
+      e.associate();
       const auto now = std::chrono::steady_clock::now();
-      const bool due = now - last[id] >= interval;
-      if (e.new_plots() == 0 || (!due && e.new_plots() < live->min_new_pairs)) continue;
+      const auto since = now - last[id];
+      const std::size_t fresh = e.new_plots();
+      if (fresh == 0 || (since < interval && (fresh < live->min_new_pairs || since < interval / 4))) continue;
       last[id] = now;
       bias_attempts_.fetch_add(1, std::memory_order_relaxed);
       const WorkerResult res = e.recompute_bias();
@@ -233,6 +235,9 @@ void Service::publish_status() {
     add("association.ended.other_flight_wins", ended[2]);
     add("association.ended.flight_taken", ended[3]);
     add("association.ended.track_timeout", ended[4]);
+    std::uint64_t dropped = 0;
+    for (auto& [id, radar] : radars_) dropped += radar->engine->inbox_dropped();
+    add("association.inbox_dropped", dropped);
   }
   add("state.saved", state_saved_.load());
   add("state.save_errors", state_save_errors_.load());

@@ -1,6 +1,10 @@
 // radregd: the DDS service around the per-radar engines.
-//   DDS listener threads -> validate -> RadarEngine::on_plot -> FilteredTrack written (hot path)
-//   bias worker thread   -> RadarEngine::recompute_bias -> BiasEstimate written
+//   DDS listener threads -> validate -> RadarEngine::on_plot -> FilteredTrack written (hot path:
+//                           no queue and no thread hand-off between the plot and its track; no
+//                           lock shared with the worker, no allocation in steady state)
+//   bias worker thread   -> RadarEngine::associate every wake-up (cost follows the input rate),
+//                           RadarEngine::recompute_bias on its schedule -> BiasEstimate written;
+//                           it runs at a lower CPU priority (nice + kWorkerNice) than the hot path
 //   main thread          -> signals, periodic DaemonStatus, sd_notify
 #pragma once
 
@@ -16,6 +20,7 @@
 #include "config.hpp"
 #include "dds/node.hpp"
 #include "engine.hpp"
+#include "latency.hpp"
 #include "log.hpp"
 #include "state.hpp"
 #include "radreg.h"
@@ -28,18 +33,6 @@ struct TopicCounters {
   std::atomic<std::uint64_t> received{0};
   std::atomic<std::uint64_t> accepted{0};
   std::array<std::atomic<std::uint64_t>, static_cast<std::size_t>(Reject::kCount)> rejected{};
-};
-
-/// Latency samples of one status period (plot received -> FilteredTrack written), microseconds.
-class LatencyRecorder {
- public:
-  void add(double us);
-  /// p50, p99, max of the samples since the last call; resets.
-  std::array<double, 3> take();
-
- private:
-  std::mutex mu_;
-  std::vector<double> v_;
 };
 
 /// The settings that SIGHUP may change while running (read by every thread as a snapshot).
@@ -91,7 +84,7 @@ class Service {
   std::atomic<std::uint64_t> tracks_published_{0}, bias_published_{0}, status_published_{0};
   std::atomic<std::uint64_t> bias_attempts_{0}, bias_rejected_by_guard_{0};
   std::atomic<double> data_clock_{0.0};
-  LatencyRecorder latency_;
+  LatencyHistogram latency_;
   log::RateLimited bad_input_log_{5, std::chrono::seconds(60)};
 
   std::atomic<std::uint64_t> state_saved_{0}, state_save_errors_{0}, state_restored_{0}, state_ignored_{0};
