@@ -60,7 +60,7 @@ Service::Service(DaemonConfig cfg) : cfg_(std::move(cfg)) {
   auto* t_track = node_->topic(dds::kTopicFilteredTrack, dds::fdds::TypeSupport(new msg::FilteredTrackPubSubType()));
   auto* t_bias = node_->topic(dds::kTopicBiasEstimate, dds::fdds::TypeSupport(new msg::BiasEstimatePubSubType()));
   auto* t_status = node_->topic(dds::kTopicDaemonStatus, dds::fdds::TypeSupport(new msg::DaemonStatusPubSubType()));
-  w_track_ = node_->writer(t_track, Stream::kSamples, 64);
+  w_track_ = node_->writer(t_track, Stream::kTracks, 1);
   w_bias_ = node_->writer(t_bias, Stream::kState);
   w_status_ = node_->writer(t_status, Stream::kState);
   l_plot_ = take_all<msg::RadarPlot>([this](const msg::RadarPlot& m) {

@@ -87,10 +87,10 @@ fdds::Topic* Node::topic(const std::string& name, fdds::TypeSupport type) {
 namespace {
 template <class Qos>
 void apply(Qos& q, Stream s, int depth) {
-  q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  q.reliability().kind = s == Stream::kTracks ? fdds::BEST_EFFORT_RELIABILITY_QOS : fdds::RELIABLE_RELIABILITY_QOS;
   q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
   q.resource_limits().max_instances = 20000;
-  if (s == Stream::kSamples) {
+  if (s == Stream::kSamples || s == Stream::kTracks) {
     q.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
     q.history().depth = depth;
     q.resource_limits().max_samples_per_instance = depth;

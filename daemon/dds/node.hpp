@@ -39,7 +39,12 @@ struct NodeOptions {
 
 /// QoS kinds radreg uses.
 enum class Stream {
-  kSamples,  ///< input/output sample streams: reliable, volatile, keep-last deep
+  kSamples,  ///< input sample streams (plots, ADS-B): reliable, volatile, keep-last deep
+  /// the FilteredTrack output: best-effort, volatile, keep-last per track. A repaired (resent)
+  /// track update would arrive after the next one, and a reliable writer's per-sample
+  /// bookkeeping was what limited radregd (radreg-bench: 10k -> 20k plots/s without loss, hot
+  /// path p50 61 -> 40 us). Reliable readers cannot match it; best-effort readers match either.
+  kTracks,
   kState,    ///< latest value per key (bias, status): reliable, transient-local, keep-last 1
 };
 

@@ -33,7 +33,7 @@ class Probe {
     auto* ts = node_->topic(radreg::dds::kTopicDaemonStatus, TypeSupport(new msg::DaemonStatusPubSubType()));
     plots_ = node_->writer(tp, radreg::dds::Stream::kSamples, 5000);
     adsb_ = node_->writer(ta, radreg::dds::Stream::kSamples, 5000);
-    track_reader_ = node_->reader(tt, radreg::dds::Stream::kSamples, &lt_, 2000);
+    track_reader_ = node_->reader(tt, radreg::dds::Stream::kTracks, &lt_, 2000);
     node_->reader(tb, radreg::dds::Stream::kState, &lb_);
     node_->reader(ts, radreg::dds::Stream::kState, &ls_);
     if (listen_inputs) {

@@ -528,11 +528,11 @@ class Bench {
       }
       pong_cv_.notify_one();
     });
-    // FilteredTrack: radregd's QoS (reliable, volatile, keep-last 64 per track) with no limit on
+    // FilteredTrack: radregd's QoS (best-effort, volatile, keep-last per track) with no limit on
     // instances: one bench process sees several radregd runs, each with its own set of tracks
     {
       fdds::DataReaderQos q = fdds::DATAREADER_QOS_DEFAULT;
-      q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+      q.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
       q.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
       q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
       q.history().depth = 64;
@@ -547,7 +547,9 @@ class Bench {
     }
     r_status_ = node_->reader(ts, rdds::Stream::kState, l_status_.get());
     node_->reader(tb, rdds::Stream::kState, l_bias_.get());
-    r_pong_ = node_->reader(tpong, rdds::Stream::kSamples, l_pong_.get(), 5000);
+    // the ping goes as a plot into radregd (reliable), the pong comes back as a FilteredTrack
+    // (best-effort): the bare round trip has radregd's QoS on both hops
+    r_pong_ = node_->reader(tpong, rdds::Stream::kTracks, l_pong_.get(), 5000);
   }
   ~Bench() { node_.reset(); }
 
@@ -715,7 +717,7 @@ int run_pong(const Options& o) {
   using fdds::TypeSupport;
   auto* tping = node.topic(kTopicPing, TypeSupport(new msg::RadarPlotPubSubType()));
   auto* tpong = node.topic(kTopicPong, TypeSupport(new msg::RadarPlotPubSubType()));
-  fdds::DataWriter* w = node.writer(tpong, rdds::Stream::kSamples, 5000);
+  fdds::DataWriter* w = node.writer(tpong, rdds::Stream::kTracks, 1);
   auto l = listener<msg::RadarPlot>([w](const msg::RadarPlot& m) { w->write(const_cast<msg::RadarPlot*>(&m)); });
   node.reader(tping, rdds::Stream::kSamples, l.get(), 5000);
   int sig = 0;

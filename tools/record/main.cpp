@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
       sink.line(j);
       ++sink.status;
     });
-    node.reader(t_track, radreg::dds::Stream::kSamples, lt.get(), 2000);
+    auto* r_track = node.reader(t_track, radreg::dds::Stream::kTracks, lt.get(), 2000);
     node.reader(t_bias, radreg::dds::Stream::kState, lb.get());
     node.reader(t_status, radreg::dds::Stream::kState, ls.get());
     const auto t0 = std::chrono::steady_clock::now();
@@ -116,11 +116,14 @@ int main(int argc, char** argv) {
           now.time_since_epoch().count() - last > static_cast<std::int64_t>(idle_exit * 1e9))
         break;
     }
+    // FilteredTrack is best-effort: say how many the network lost (gaps in each writer's sequence)
+    radreg::dds::fdds::SampleLostStatus lost;
+    r_track->get_sample_lost_status(lost);
     node.participant()->delete_contained_entities();
     std::lock_guard lk(sink.mu);
     sink.out.flush();
-    std::cerr << "radreg-record: " << sink.tracks << " tracks, " << sink.biases << " bias estimates, " << sink.status
-              << " status samples\n";
+    std::cerr << "radreg-record: " << sink.tracks << " tracks (" << lost.total_count << " lost on the way), "
+              << sink.biases << " bias estimates, " << sink.status << " status samples\n";
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "radreg-record: " << e.what() << "\n";
