@@ -920,9 +920,21 @@ void print_machine() {
 
 // --- dds
 
+/// The plot rates of the daemon-in-the-loop section; the bare round trip is also measured paced
+/// at each rate below kBackToBackRate (an idle core between samples wakes up slower than a busy
+/// one, on both sides of the loop), back to back above it.
+const std::vector<double> kDaemonRates{500, 2000, 20000};
+constexpr double kBackToBackRate = 5000;
+
 struct DdsFigures {
-  Quantiles q;
+  Quantiles q;                      ///< back to back
+  std::map<double, Quantiles> paced;  ///< one ping per 1/rate s
   std::size_t timeouts = 0;
+  /// The limit for a daemon run at `rate`.
+  const Quantiles& at(double rate) const {
+    const auto it = paced.find(rate);
+    return it == paced.end() ? q : it->second;
+  }
 };
 
 std::optional<DdsFigures> section_dds(Env& env, Bench& b) {
@@ -953,11 +965,32 @@ std::optional<DdsFigures> section_dds(Env& env, Bench& b) {
     if (std::isfinite(x)) rt.push_back(x);
     else ++f.timeouts;
   }
-  pong.stop();
   f.q = quantiles(rt);
-  std::cout << "  " << pad("round trips", 14) << rpad("p50", 10) << rpad("p99", 10) << rpad("max", 10) << "   timeouts\n";
-  std::cout << "  " << pad(std::to_string(f.q.n), 14) << rpad(us(f.q.p50), 10) << rpad(us(f.q.p99), 10) << rpad(us(f.q.max), 10)
-            << "   " << f.timeouts << "\n";
+  std::cout << "  " << pad("pings/s", 14) << pad("round trips", 14) << rpad("p50", 10) << rpad("p99", 10) << rpad("max", 10)
+            << "   timeouts\n";
+  auto row = [&](const std::string& label, const Quantiles& q, std::size_t timeouts) {
+    std::cout << "  " << pad(label, 14) << pad(std::to_string(q.n), 14) << rpad(us(q.p50), 10) << rpad(us(q.p99), 10)
+              << rpad(us(q.max), 10) << "   " << timeouts << "\n";
+  };
+  row("back to back", f.q, f.timeouts);
+  std::uint32_t seq = 2000000;
+  for (double rate : kDaemonRates) {
+    if (rate >= kBackToBackRate) continue;
+    const int n = std::min(env.opt.pingpong_n, env.opt.quick ? 1000 : 2000);
+    std::vector<double> v;
+    std::size_t timeouts = 0;
+    const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / rate));
+    auto next = Clock::now();
+    for (int i = 0; i < n; ++i) {
+      std::this_thread::sleep_until(next += period);
+      const double x = b.ping(seq++, proto);
+      if (std::isfinite(x)) v.push_back(x);
+      else ++timeouts;
+    }
+    f.paced[rate] = quantiles(v);
+    row(fmt(rate, 0), f.paced[rate], timeouts);
+  }
+  pong.stop();
   return f;
 }
 
@@ -991,7 +1024,7 @@ void section_daemon(Env& env, Bench& b, const std::optional<DdsFigures>& dds_fig
   std::cout << "  " << pad("plots/s", 9) << rpad("ADS-B/s", 8) << rpad("p50", 9) << rpad("p99", 9) << rpad("max", 9)
             << rpad("p50/DDS", 9) << rpad("p99/DDS", 9) << rpad("in p50", 9) << rpad("hot p50", 9) << rpad("hot p99", 9)
             << rpad("lost", 6) << rpad("attempts", 10) << rpad("biases", 8) << rpad("assoc", 7) << "\n";
-  for (double rate : {500.0, 2000.0, 20000.0}) {
+  for (double rate : kDaemonRates) {
     const std::uint64_t attempts0 = b.counter("bias.attempts");
     std::size_t nb0 = 0;
     b.biases(&nb0);
@@ -1014,7 +1047,8 @@ void section_daemon(Env& env, Bench& b, const std::optional<DdsFigures>& dds_fig
     std::uint32_t assoc = 0;
     if (st)
       for (const auto& ss : st->sensors()) assoc += ss.associated_tracks();
-    const double r50 = dds_fig ? f.total.p50 / dds_fig->q.p50 : NAN, r99 = dds_fig ? f.total.p99 / dds_fig->q.p99 : NAN;
+    const double r50 = dds_fig ? f.total.p50 / dds_fig->at(rate).p50 : NAN;
+    const double r99 = dds_fig ? f.total.p99 / dds_fig->at(rate).p99 : NAN;
     std::cout << "  " << pad(fmt(s.achieved, 0), 9) << rpad(fmt(static_cast<double>(s.adsb) / s.seconds, 0), 8)
               << rpad(us(f.total.p50), 9) << rpad(us(f.total.p99), 9) << rpad(us(f.total.max), 9) << rpad(fmt(r50, 1) + "x", 9)
               << rpad(fmt(r99, 1) + "x", 9) << rpad(us(f.in.p50), 9) << rpad(us(quantiles(h50).p50), 9)
@@ -1031,8 +1065,10 @@ void section_daemon(Env& env, Bench& b, const std::optional<DdsFigures>& dds_fig
     std::cout << "  last BiasEstimate of radar " << id << ": v" << bs.version << " " << bs.method << ", " << bs.points
               << " pairs from " << bs.tracks << " tracks, residual " << fmt(bs.before, 0) << " -> " << fmt(bs.after, 0)
               << " m\n";
-  std::cout << "  (in p50: publish -> radregd's listener, from FilteredTrack.plot_received_unix_s; hot p50/p99: "
-               "radregd's own DaemonStatus latency, median of the per-period p50 / largest per-period p99)\n";
+  std::cout << "  (p50/DDS, p99/DDS: against the bare round trip paced at the same rate, back to back from "
+            << fmt(kBackToBackRate, 0) << "/s; in p50: publish -> radregd's listener, from "
+               "FilteredTrack.plot_received_unix_s; hot p50/p99: radregd's own DaemonStatus latency, median of the "
+               "per-period p50 / largest per-period p99)\n";
   d.stop();
   b.matcher.detach();
 }

@@ -88,3 +88,51 @@ TEST(Engine, RejectsOutOfOrderPlotsOfATrack) {
   EXPECT_FALSE(w.attempted);
   EXPECT_EQ(e.bias()->estimate.version, 0u);
 }
+
+namespace radreg::test {
+long allocation_count();  // tests/unit/tracking/alloc_counter.cpp, linked into this test
+}
+
+TEST(Engine, HotPathAllocatesNothingOnceTracksAndTheInboxAreWarm) {
+  DaemonConfig cfg;
+  RadarConfig r;
+  r.id = 1;
+  r.site = {47, 8, 500};
+  cfg.radars = {r};
+  RadarEngine e(r, cfg);
+  FilteredTrack ft;
+  Reject rj;
+  double t = 1000.0;
+  auto scan = [&] {  // one scan of 200 tracks on radial paths
+    for (TrackNumber tn = 1; tn <= 200; ++tn) {
+      RadarPlot p;
+      p.sensor = 1;
+      p.has_track_number = true;
+      p.track_number = tn;
+      p.time = t + 0.01 * tn;
+      p.polar = {30000.0 + 100.0 * tn + 0.2 * t, 1.7 * tn, 2.0};
+      ASSERT_TRUE(e.on_plot(p, ft, rj));
+    }
+    t += 4.0;
+  };
+  // three scans with the worker's drain in between: tracks created, both inbox buffers grown
+  for (int k = 0; k < 3; ++k) {
+    scan();
+    e.associate();
+  }
+  const long before = test::allocation_count();
+  scan();
+  EXPECT_EQ(test::allocation_count() - before, 0) << "heap allocations on the hot path";
+  EXPECT_EQ(e.track_count(), 200u);
+  EXPECT_EQ(e.inbox_dropped(), 0u);
+  // the counter is live: a new track does allocate
+  RadarPlot p;
+  p.sensor = 1;
+  p.has_track_number = true;
+  p.track_number = 999;
+  p.time = t;
+  p.polar = {60000, 45, 3};
+  const long b2 = test::allocation_count();
+  ASSERT_TRUE(e.on_plot(p, ft, rj));
+  EXPECT_GT(test::allocation_count(), b2);
+}
