@@ -58,8 +58,11 @@ struct BiasConfig {
   BiasMethod method = BiasMethod::kAuto;
   double window_s = 1200.0;           ///< sliding window of plots and ADS-B kept per radar
   std::size_t max_window_plots = 200000;  ///< memory bound per radar (oldest dropped first)
-  double recompute_interval_s = 5.0;  ///< worker wakes at least this often (wall clock)
-  std::size_t min_new_pairs = 200;    ///< ... and recomputes when this many new plots arrived
+  /// the bias is re-estimated once per interval (wall clock) when new plots arrived, or earlier
+  /// once min_new_pairs new plots arrived but at most every quarter interval; association runs
+  /// at every worker wake-up (a quarter interval, at most 250 ms)
+  double recompute_interval_s = 5.0;
+  std::size_t min_new_pairs = 200;
   std::size_t min_pairs = 300;        ///< at least this many matched pairs for an estimate
   std::size_t min_tracks = 3;         ///< from at least this many radar tracks
   double pair_gate_m = 5000.0;        ///< radar/ADS-B distance gate for pairing

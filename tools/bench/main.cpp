@@ -1229,6 +1229,7 @@ void section_lib(Env& env) {
       {"bench_registration", "BM_(EstimateBiasCartesian|EstimateBiasPolar|RigidPipeline|Polar)$",
        "bias estimation per 100 tracks (~17k pairs)"},
       {"bench_asterix", "BM_Decode", "ASTERIX decode per record"},
+      {"bench_engine", "BM_", "radregd's hot path without DDS: RadarEngine::on_plot, type adapter"},
   };
   for (const auto& mb : micro) {
     const fs::path exe = fs::path(env.opt.build_dir) / "tests" / "bench" / mb.program;
