@@ -19,6 +19,24 @@ DaemonConfig config_for(const Scenario& sc) {
   c.radars = {r};
   return c;
 }
+/// One radar (id 1) with the default settings.
+DaemonConfig one_radar() {
+  DaemonConfig c;
+  RadarConfig r;
+  r.id = 1;
+  r.site = {47, 8, 500};
+  c.radars = {r};
+  return c;
+}
+RadarPlot track_plot(TrackNumber tn, double t, const Polar& polar) {
+  RadarPlot p;
+  p.sensor = 1;
+  p.has_track_number = true;
+  p.track_number = tn;
+  p.time = t;
+  p.polar = polar;
+  return p;
+}
 }  // namespace
 
 TEST(Engine, EstimatesTheRigidBiasAndImprovesTracks) {
@@ -62,18 +80,9 @@ TEST(Engine, EstimatesTheRigidBiasAndImprovesTracks) {
 }
 
 TEST(Engine, RejectsOutOfOrderPlotsOfATrack) {
-  DaemonConfig cfg;
-  RadarConfig r;
-  r.id = 1;
-  r.site = {47, 8, 500};
-  cfg.radars = {r};
-  RadarEngine e(r, cfg);
-  RadarPlot p;
-  p.sensor = 1;
-  p.has_track_number = true;
-  p.track_number = 3;
-  p.time = 100.0;
-  p.polar = {50000, 10, 3};
+  const DaemonConfig cfg = one_radar();
+  RadarEngine e(cfg.radars[0], cfg);
+  RadarPlot p = track_plot(3, 100.0, {50000, 10, 3});
   FilteredTrack ft;
   Reject rj;
   EXPECT_TRUE(e.on_plot(p, ft, rj));
@@ -94,25 +103,14 @@ long allocation_count();  // tests/unit/tracking/alloc_counter.cpp, linked into 
 }
 
 TEST(Engine, HotPathAllocatesNothingOnceTracksAndTheInboxAreWarm) {
-  DaemonConfig cfg;
-  RadarConfig r;
-  r.id = 1;
-  r.site = {47, 8, 500};
-  cfg.radars = {r};
-  RadarEngine e(r, cfg);
+  const DaemonConfig cfg = one_radar();
+  RadarEngine e(cfg.radars[0], cfg);
   FilteredTrack ft;
   Reject rj;
   double t = 1000.0;
   auto scan = [&] {  // one scan of 200 tracks on radial paths
-    for (TrackNumber tn = 1; tn <= 200; ++tn) {
-      RadarPlot p;
-      p.sensor = 1;
-      p.has_track_number = true;
-      p.track_number = tn;
-      p.time = t + 0.01 * tn;
-      p.polar = {30000.0 + 100.0 * tn + 0.2 * t, 1.7 * tn, 2.0};
-      ASSERT_TRUE(e.on_plot(p, ft, rj));
-    }
+    for (TrackNumber tn = 1; tn <= 200; ++tn)
+      ASSERT_TRUE(e.on_plot(track_plot(tn, t + 0.01 * tn, {30000.0 + 100.0 * tn + 0.2 * t, 1.7 * tn, 2.0}), ft, rj));
     t += 4.0;
   };
   // three scans with the worker's drain in between: tracks created, both inbox buffers grown
@@ -126,12 +124,7 @@ TEST(Engine, HotPathAllocatesNothingOnceTracksAndTheInboxAreWarm) {
   EXPECT_EQ(e.track_count(), 200u);
   EXPECT_EQ(e.inbox_dropped(), 0u);
   // the counter is live: a new track does allocate
-  RadarPlot p;
-  p.sensor = 1;
-  p.has_track_number = true;
-  p.track_number = 999;
-  p.time = t;
-  p.polar = {60000, 45, 3};
+  const RadarPlot p = track_plot(999, t, {60000, 45, 3});
   const long b2 = test::allocation_count();
   ASSERT_TRUE(e.on_plot(p, ft, rj));
   EXPECT_GT(test::allocation_count(), b2);
