@@ -1,5 +1,7 @@
 #include "service.hpp"
 
+#include <pthread.h>
+#include <sched.h>
 #include <sys/resource.h>
 #include <systemd/sd-daemon.h>
 #include <unistd.h>
@@ -154,6 +156,11 @@ namespace {
 /// The worker yields the CPU to the hot path (the listener threads) when both want it.
 constexpr int kWorkerNice = 5;
 void lower_this_thread_priority() {
+  // A real-time policy given to the whole process (systemd CPUSchedulingPolicy=, chrt) is for the
+  // DDS threads of the hot path: the worker goes back to the normal policy, then below the rest.
+  const sched_param normal{};
+  if (sched_getscheduler(0) != SCHED_OTHER && sched_setscheduler(0, SCHED_OTHER, &normal) != 0)
+    log::warn("cannot move the bias worker off the real-time policy");
   errno = 0;
   const int base = getpriority(PRIO_PROCESS, 0);
   if (errno == 0 && setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), std::min(19, base + kWorkerNice)) != 0)
@@ -162,6 +169,7 @@ void lower_this_thread_priority() {
 }  // namespace
 
 void Service::worker_loop() {
+  pthread_setname_np(pthread_self(), "radreg-worker");  // as top -H and /proc/PID/task/*/comm show it
   lower_this_thread_priority();
   std::map<SensorId, std::chrono::steady_clock::time_point> last;
   while (!stop_) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <arpa/inet.h>
+#include <sched.h>
 #include <dirent.h>
 #include <unistd.h>
 
@@ -134,4 +135,46 @@ TEST(Node, RadregdOnTheLoopbackProfileStaysOnLoopbackAndLeavesNoDataSharingSegme
   daemon.signal(SIGTERM);
   EXPECT_EQ(daemon.wait_exit(10s), 0);
   EXPECT_EQ(datasharing_segments(), before);
+}
+
+namespace {
+/// Scheduling policy and nice value of one thread, from /proc/PID/task/TID/stat (fields 19, 41).
+std::pair<int, int> policy_and_nice(pid_t pid, const std::string& tid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/task/" + tid + "/stat");
+  std::string line;
+  std::getline(in, line);
+  std::istringstream s(line.substr(line.rfind(')') + 2));  // after "pid (comm) "
+  std::vector<std::string> f{"", "", ""};                  // fields 1-2 consumed above; index = field number
+  for (std::string x; s >> x;) f.push_back(x);
+  return {std::stoi(f.at(41)), std::stoi(f.at(19))};
+}
+}  // namespace
+
+TEST(Node, UnderARealTimePolicyTheBiasWorkerRunsNormalAndNiced) {
+  // radregd started as systemd's CPUSchedulingPolicy=fifo would: the DDS (hot path) threads keep
+  // the policy, the bias worker leaves it and runs at nice +5
+  if (std::system("chrt -f 1 true >/dev/null 2>&1") != 0) GTEST_SKIP() << "no permission for SCHED_FIFO here";
+  TestRun run("rt", 167);
+  const std::string cfg = run.config(radar_json(1, 47.482, 8.397, 866.0, 4.0));
+  Process daemon({"/usr/bin/chrt", "-f", "10", kBin + "/daemon/radregd", "--config", cfg}, run.log("radregd"));
+  Probe probe(run.domain, run.profiles);
+  ASSERT_TRUE(probe.wait_daemon(10s));
+  std::string worker;
+  ASSERT_TRUE(Probe::eventually([&] {
+    for (const auto& e : fs::directory_iterator("/proc/" + std::to_string(daemon.pid()) + "/task")) {
+      std::ifstream c(e.path() / "comm");
+      std::string name;
+      std::getline(c, name);
+      if (name == "radreg-worker") worker = e.path().filename().string();
+    }
+    return !worker.empty() && policy_and_nice(daemon.pid(), worker).second != 0;
+  }, 5s)) << "no radreg-worker thread, or it kept nice 0";
+  const auto [wpol, wnice] = policy_and_nice(daemon.pid(), worker);
+  EXPECT_EQ(wpol, SCHED_OTHER);
+  EXPECT_EQ(wnice, 5);
+  const auto [mpol, mnice] = policy_and_nice(daemon.pid(), std::to_string(daemon.pid()));
+  EXPECT_EQ(mpol, SCHED_FIFO);  // the rest of the process keeps the policy it was given
+  EXPECT_EQ(mnice, 0);
+  daemon.signal(SIGTERM);
+  EXPECT_EQ(daemon.wait_exit(10s), 0);
 }
