@@ -9,11 +9,8 @@
 // with one DDS participant in this process (the loopback profile's unicast discovery does not
 // reliably discover peers from a second participant created later in the same process).
 // Not a test: no assertions, no ctest. See README.md "Benchmarks".
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/prctl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -41,12 +38,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/child_process.hpp"
 #include "dds/adapter.hpp"
 #include "dds/node.hpp"
 #include "geo/frames.hpp"
 #include "radregPubSubTypes.h"
 
-extern char** environ;
 
 namespace {
 
@@ -132,72 +129,20 @@ std::atomic<bool> g_problem{false};  ///< something failed: keep the temporary f
 std::mutex g_children_mu;
 std::vector<pid_t> g_children;  ///< killed on SIGINT/SIGTERM of the bench
 
-class Child {
+/// A child process of the bench, killed with it on SIGINT/SIGTERM.
+class Child : public ChildProcess {
  public:
-  Child(const std::vector<std::string>& argv, const std::string& log_path) {
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 1, log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&fa, 1, 2);
-    posix_spawn_file_actions_addclosefrom_np(&fa, 3);  // not this process's DDS sockets
-    posix_spawnattr_t at;
-    posix_spawnattr_init(&at);
-    sigset_t none;
-    sigemptyset(&none);
-    posix_spawnattr_setsigmask(&at, &none);
-    posix_spawnattr_setflags(&at, POSIX_SPAWN_SETSIGMASK);
-    if (posix_spawn(&pid_, args[0], &fa, &at, args.data(), environ) != 0) pid_ = -1;
-    posix_spawnattr_destroy(&at);
-    posix_spawn_file_actions_destroy(&fa);
-    if (pid_ > 0) {
+  Child(const std::vector<std::string>& argv, const std::string& log_path) : ChildProcess(argv, log_path) {
+    if (pid() > 0) {
       std::lock_guard lk(g_children_mu);
-      g_children.push_back(pid_);
+      g_children.push_back(pid());
     }
   }
   ~Child() {
-    if (running()) {
-      kill(pid_, SIGKILL);
-      wait_exit(std::chrono::seconds(5));
-    }
     std::lock_guard lk(g_children_mu);
-    g_children.erase(std::remove(g_children.begin(), g_children.end(), pid_), g_children.end());
+    g_children.erase(std::remove(g_children.begin(), g_children.end(), pid()), g_children.end());
   }
-  Child(const Child&) = delete;
-  Child& operator=(const Child&) = delete;
-  pid_t pid() const { return pid_; }
-  bool running() {
-    if (pid_ <= 0 || exited_) return false;
-    int st = 0;
-    if (waitpid(pid_, &st, WNOHANG) == pid_) {
-      exited_ = true;
-      return false;
-    }
-    return true;
-  }
-  /// SIGTERM, then SIGKILL after the timeout. True when it exited by itself after SIGTERM.
-  bool stop(std::chrono::milliseconds timeout = std::chrono::seconds(20)) {
-    if (!running()) return true;
-    kill(pid_, SIGTERM);
-    if (wait_exit(timeout)) return true;
-    kill(pid_, SIGKILL);
-    wait_exit(std::chrono::seconds(5));
-    return false;
-  }
-  bool wait_exit(std::chrono::milliseconds timeout) {
-    const auto end = Clock::now() + timeout;
-    while (running()) {
-      if (Clock::now() > end) return false;
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    return true;
-  }
-
- private:
-  pid_t pid_ = -1;
-  bool exited_ = false;
+  bool stop(std::chrono::milliseconds timeout = std::chrono::seconds(20)) { return ChildProcess::stop(timeout); }
 };
 
 void on_fatal_signal(int sig) {
