@@ -7,14 +7,13 @@
 namespace radreg {
 
 EmaImmFilter::EmaImmFilter(const EmaImmConfig& cfg)
-    : half_width_(cfg.half_width),
+    : ImmCore(cfg.init_speed_sigma_mps, cfg.init_vertical_speed_sigma_mps),
+      half_width_(cfg.half_width),
       augment_(cfg.expected_model),
       q_cv_(cfg.q_cv_horizontal),
       q_turn_(cfg.q_turn_horizontal),
       q_v_(cfg.q_vertical),
-      p_stay_(cfg.p_stay),
-      init_speed_sigma_(cfg.init_speed_sigma_mps),
-      init_vspeed_sigma_(cfg.init_vertical_speed_sigma_mps) {
+      p_stay_(cfg.p_stay) {
   const int g = static_cast<int>(cfg.turn_rate_grid_dps.size());
   if (g < 1 || g > kMaxGrid) throw std::invalid_argument("EmaImmFilter: grid size 1..64");
   for (int i = 1; i < g; ++i)
@@ -55,40 +54,20 @@ void EmaImmFilter::set_group(int centre) {
 
 void EmaImmFilter::init(Time t, const Polar& z, const MeasurementNoise& noise) {
   set_group(initial_centre_);
-  cv_initial(convert_measurement(z, noise), init_speed_sigma_, init_vspeed_sigma_, x_, P_);
-  bank_.init_all(x_, P_);
+  start(t, z, noise);
   switches_ = 0;
-  t_ = t;
-  initialized_ = true;
-  reject_next_ = false;
 }
 
-void EmaImmFilter::predict(Time t) {
-  if (!initialized_) return;
-  if (t < t_) {
-    reject_next_ = true;
-    return;
-  }
-  reject_next_ = false;
-  if (t == t_) return;
-  bank_.mix_and_predict(uniform_transition(bank_.size(), p_stay_), t - t_);
-  bank_.combine(x_, P_);
-  t_ = t;
-}
+void EmaImmFilter::predict(Time t) { advance(t, uniform_transition(bank_.size(), p_stay_)); }
 
 double EmaImmFilter::update(const Polar& z, const MeasurementNoise& noise) {
-  if (!initialized_ || reject_next_) {
-    reject_next_ = false;
-    return kRejected;
-  }
-  const double nis = bank_.update(convert_measurement(z, noise));
-  bank_.combine(x_, P_);
-  adapt();
+  const double nis = correct(z, noise);
+  if (nis >= 0.0) adapt();  // not after a rejected update
   return nis;
 }
 
 double EmaImmFilter::update(Time t, const Polar& z, const MeasurementNoise& noise) {
-  if (!initialized_ || t < t_) return kRejected;
+  if (!initialized() || t < time()) return kRejected;
   predict(t);
   return update(z, noise);
 }

@@ -44,27 +44,19 @@ struct EmaImmConfig {
   double init_vertical_speed_sigma_mps = 20.0;
 };
 
-class EmaImmFilter {
+class EmaImmFilter : public ImmCore {
  public:
   /// Throws std::invalid_argument on a malformed grid or a group too large for kMaxImmModels.
   explicit EmaImmFilter(const EmaImmConfig& cfg = {});
 
-  bool initialized() const { return initialized_; }
   void init(Time t, const Polar& z, const MeasurementNoise& noise);
   void predict(Time t);
   /// NIS against the combined prediction, or kRejected (same rules as CvFilter).
   double update(const Polar& z, const MeasurementNoise& noise);
   double update(Time t, const Polar& z, const MeasurementNoise& noise);
 
-  Time time() const { return t_; }
-  const State6& state() const { return x_; }
-  const Cov6& covariance() const { return P_; }
-  Vec3 position() const { return x_.head<3>(); }
-  Vec3 velocity() const { return x_.tail<3>(); }
-
-  /// Active models: the group's grid models in increasing turn rate, then the expected model.
-  int model_count() const { return bank_.size(); }
-  const ImmMode& mode(int i) const { return bank_.mode(i); }
+  /// The active models (model_count(), mode(i)) are the group's grid models in increasing turn
+  /// rate, then the expected model.
   /// Grid index of active model i, or −1 for the expected model.
   int grid_index(int i) const { return grid_index_[i]; }
   double centre_turn_rate_dps() const { return grid_[centre_]; }
@@ -86,17 +78,10 @@ class EmaImmFilter {
   int initial_centre_ = 0;
   bool augment_ = true;
   double q_cv_ = 0.5, q_turn_ = 2.0, q_v_ = 0.1, p_stay_ = 0.95;
-  double init_speed_sigma_ = 150.0, init_vspeed_sigma_ = 20.0;
 
-  ImmBank bank_;
   std::array<int, kMaxImmModels> grid_index_{};
   int centre_ = 0;
   int switches_ = 0;
-  bool initialized_ = false;
-  bool reject_next_ = false;
-  Time t_ = 0.0;
-  State6 x_ = State6::Zero();
-  Cov6 P_ = Cov6::Identity();
 };
 
 }  // namespace radreg

@@ -118,9 +118,7 @@ void ImmBank::combine(State6& x, Cov6& P) const {
 // ---------------------------------------------------------------------------------------------
 // ImmFilter
 
-ImmFilter::ImmFilter(const ImmConfig& cfg)
-    : init_speed_sigma_(cfg.init_speed_sigma_mps),
-      init_vspeed_sigma_(cfg.init_vertical_speed_sigma_mps) {
+ImmFilter::ImmFilter(const ImmConfig& cfg) : ImmCore(cfg.init_speed_sigma_mps, cfg.init_vertical_speed_sigma_mps) {
   const int n = static_cast<int>(cfg.models.size());
   if (n < 1 || n > kMaxImmModels) throw std::invalid_argument("ImmFilter: 1..kMaxImmModels models");
   if (cfg.transition.size() != 0) {
@@ -154,16 +152,15 @@ ImmFilter::ImmFilter(const ImmConfig& cfg)
   }
 }
 
-void ImmFilter::init(Time t, const Polar& z, const MeasurementNoise& noise) {
+void ImmCore::start(Time t, const Polar& z, const MeasurementNoise& noise) {
   cv_initial(convert_measurement(z, noise), init_speed_sigma_, init_vspeed_sigma_, x_, P_);
   bank_.init_all(x_, P_);
-  for (int i = 0; i < bank_.size(); ++i) bank_.mode(i).probability = prior_(i);
   t_ = t;
   initialized_ = true;
   reject_next_ = false;
 }
 
-void ImmFilter::predict(Time t) {
+void ImmCore::advance(Time t, const ModeMatrix& pi) {
   if (!initialized_) return;
   if (t < t_) {
     reject_next_ = true;
@@ -171,12 +168,12 @@ void ImmFilter::predict(Time t) {
   }
   reject_next_ = false;
   if (t == t_) return;
-  bank_.mix_and_predict(pi_, t - t_);
+  bank_.mix_and_predict(pi, t - t_);
   bank_.combine(x_, P_);
   t_ = t;
 }
 
-double ImmFilter::update(const Polar& z, const MeasurementNoise& noise) {
+double ImmCore::correct(const Polar& z, const MeasurementNoise& noise) {
   if (!initialized_ || reject_next_) {
     reject_next_ = false;
     return kRejected;
@@ -186,8 +183,13 @@ double ImmFilter::update(const Polar& z, const MeasurementNoise& noise) {
   return nis;
 }
 
+void ImmFilter::init(Time t, const Polar& z, const MeasurementNoise& noise) {
+  start(t, z, noise);
+  for (int i = 0; i < bank_.size(); ++i) bank_.mode(i).probability = prior_(i);
+}
+
 double ImmFilter::update(Time t, const Polar& z, const MeasurementNoise& noise) {
-  if (!initialized_ || t < t_) return kRejected;
+  if (!initialized() || t < time()) return kRejected;
   predict(t);
   return update(z, noise);
 }

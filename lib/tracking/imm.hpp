@@ -88,28 +88,54 @@ class ImmBank {
   std::array<ImmMode, kMaxImmModels> modes_{};
 };
 
-class ImmFilter {
+/// What ImmFilter and EmaImmFilter share: the bank, the combined estimate and CvFilter's time
+/// rules (predict to an earlier time rejects the next update; predict to time() is a no-op).
+/// The derived filters choose π per cycle and, for EMA-IMM, adapt the set after an update.
+class ImmCore {
  public:
-  /// Throws std::invalid_argument on an empty or too large model set or a malformed π / prior.
-  explicit ImmFilter(const ImmConfig& cfg = {});
-
   bool initialized() const { return initialized_; }
-  /// Every model starts as CvFilter::init does: position z, velocity 0 with the init sigmas.
-  void init(Time t, const Polar& z, const MeasurementNoise& noise);
-  void predict(Time t);
-  /// Returns the NIS of the measurement against the combined prediction, or kRejected.
-  double update(const Polar& z, const MeasurementNoise& noise);
-  double update(Time t, const Polar& z, const MeasurementNoise& noise);
-
   Time time() const { return t_; }
   /// Combined (moment-matched) state and covariance.
   const State6& state() const { return x_; }
   const Cov6& covariance() const { return P_; }
   Vec3 position() const { return x_.head<3>(); }
   Vec3 velocity() const { return x_.tail<3>(); }
-
   int model_count() const { return bank_.size(); }
   const ImmMode& mode(int i) const { return bank_.mode(i); }
+
+ protected:
+  ImmCore(double init_speed_sigma_mps, double init_vertical_speed_sigma_mps)
+      : init_speed_sigma_(init_speed_sigma_mps), init_vspeed_sigma_(init_vertical_speed_sigma_mps) {}
+  /// Every model starts as CvFilter::init does: position z, velocity 0 with the init sigmas.
+  void start(Time t, const Polar& z, const MeasurementNoise& noise);
+  /// Mixing and prediction to t with transition matrix pi.
+  void advance(Time t, const ModeMatrix& pi);
+  /// The update; returns the NIS, or kRejected (state untouched).
+  double correct(const Polar& z, const MeasurementNoise& noise);
+
+  ImmBank bank_;
+
+ private:
+  double init_speed_sigma_, init_vspeed_sigma_;
+  bool initialized_ = false;
+  bool reject_next_ = false;
+  Time t_ = 0.0;
+  State6 x_ = State6::Zero();
+  Cov6 P_ = Cov6::Identity();
+};
+
+class ImmFilter : public ImmCore {
+ public:
+  /// Throws std::invalid_argument on an empty or too large model set or a malformed π / prior.
+  explicit ImmFilter(const ImmConfig& cfg = {});
+
+  /// Every model starts as CvFilter::init does, with the prior mode probabilities.
+  void init(Time t, const Polar& z, const MeasurementNoise& noise);
+  void predict(Time t) { advance(t, pi_); }
+  /// Returns the NIS of the measurement against the combined prediction, or kRejected.
+  double update(const Polar& z, const MeasurementNoise& noise) { return correct(z, noise); }
+  double update(Time t, const Polar& z, const MeasurementNoise& noise);
+
   ModeVector mode_probabilities() const;
   /// Σ μ_j ω_j over the set, degrees per second.
   double expected_turn_rate_dps() const;
@@ -117,13 +143,6 @@ class ImmFilter {
  private:
   ModeMatrix pi_;
   ModeVector prior_;
-  double init_speed_sigma_ = 150.0, init_vspeed_sigma_ = 20.0;
-  ImmBank bank_;
-  bool initialized_ = false;
-  bool reject_next_ = false;
-  Time t_ = 0.0;
-  State6 x_ = State6::Zero();
-  Cov6 P_ = Cov6::Identity();
 };
 
 }  // namespace radreg
