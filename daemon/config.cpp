@@ -47,14 +47,11 @@ DaemonConfig load_config(const std::string& path) {
   std::set<SensorId> ids;
   root.each("radars", [&](JsonObject& r) {
     RadarConfig rc;
-    rc.id = static_cast<SensorId>(r.integer("id", 0, 0xFFFFFFFFLL));
-    if (!ids.insert(rc.id).second) r.fail("id", "duplicate radar id " + std::to_string(rc.id));
-    rc.name = r.string_or("name", "radar-" + std::to_string(rc.id));
-    JsonObject s = r.object("site");
-    rc.site.lat_deg = s.number("lat_deg", -90, 90);
-    rc.site.lon_deg = s.number("lon_deg", -180, 180);
-    rc.site.height_m = s.number("height_m", -500, 9000);
-    s.finish();
+    auto [entry, site] = read_radar_entry(r, ids);
+    site.finish();
+    rc.id = entry.id;
+    rc.name = entry.name;
+    rc.site = entry.site;
     rc.scan_period_s = r.number("scan_period_s", 0.1, 60);
     if (r.has("nominal_accuracy")) {
       JsonObject n = r.object("nominal_accuracy");

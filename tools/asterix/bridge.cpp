@@ -61,13 +61,10 @@ BridgeConfig load_bridge_config(const std::string& path) {
     b.sic = static_cast<std::uint8_t>(r.integer("sic", 0, 255));
     if (!sources.insert(ax::DataSourceId{b.sac, b.sic}.key()).second)
       r.fail("sic", "duplicate SAC/SIC " + source_name(b.sac, b.sic));
-    b.id = static_cast<SensorId>(r.integer("id", 0, 0xFFFFFFFFLL));
-    if (!ids.insert(b.id).second) r.fail("id", "duplicate radar id " + std::to_string(b.id));
-    b.name = r.string_or("name", "radar-" + std::to_string(b.id));
-    JsonObject s = r.object("site");
-    b.site.lat_deg = s.number("lat_deg", -90, 90);
-    b.site.lon_deg = s.number("lon_deg", -180, 180);
-    b.site.height_m = s.number("height_m", -500, 9000);
+    auto [entry, s] = read_radar_entry(r, ids);
+    b.id = entry.id;
+    b.name = entry.name;
+    b.site = entry.site;
     b.geoid_undulation_m = s.number_or("geoid_undulation_m", 0.0, -120, 120);
     s.finish();
     c.radars.push_back(b);

@@ -120,4 +120,16 @@ void JsonObject::finish() const {
       throw ConfigError(file_ + ": key '" + key_path(it.key()) + "': unknown key");
 }
 
+std::pair<RadarEntry, JsonObject> read_radar_entry(JsonObject& r, std::set<SensorId>& ids) {
+  RadarEntry e;
+  e.id = static_cast<SensorId>(r.integer("id", 0, 0xFFFFFFFFLL));
+  if (!ids.insert(e.id).second) r.fail("id", "duplicate radar id " + std::to_string(e.id));
+  e.name = r.string_or("name", "radar-" + std::to_string(e.id));
+  JsonObject s = r.object("site");
+  e.site.lat_deg = s.number("lat_deg", -90, 90);
+  e.site.lon_deg = s.number("lon_deg", -180, 180);
+  e.site.height_m = s.number("height_m", -500, 9000);
+  return {e, s};
+}
+
 }  // namespace radreg

@@ -7,9 +7,13 @@
 
 #include <functional>
 #include <initializer_list>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
+
+#include "types/samples.hpp"
 
 namespace radreg {
 
@@ -52,5 +56,15 @@ class JsonObject {
   std::string file_, path_;
   std::vector<std::string> seen_;
 };
+
+/// The keys every radar entry has, in the daemon's config and in the ASTERIX bridge's: "id"
+/// (unique among `ids`), "name" (default "radar-<id>") and "site" with lat_deg, lon_deg and
+/// height_m (WGS-84). The site object comes back unfinished, for the caller's own keys.
+struct RadarEntry {
+  SensorId id = 0;
+  std::string name;
+  Geodetic site;
+};
+std::pair<RadarEntry, JsonObject> read_radar_entry(JsonObject& r, std::set<SensorId>& ids);
 
 }  // namespace radreg
