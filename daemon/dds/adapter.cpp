@@ -13,6 +13,9 @@ RadarPlot from_msg(const msg::RadarPlot& m) {
   p.track_number = m.track_number();
   p.time = m.time_unix_s();
   p.polar = {m.range_m(), m.azimuth_deg(), m.elevation_deg()};
+  p.elevation_source = static_cast<ElevationSource>(m.elevation_source());  // range checked by check_plot
+  p.has_address = m.has_address();
+  p.address = m.address();
   p.has_mode_c = m.has_mode_c();
   p.mode_c_height_m = m.has_mode_c() ? m.mode_c_height_m() : kNaN;
   p.has_mode_3a = m.has_mode_3a();
@@ -29,6 +32,9 @@ msg::RadarPlot to_msg(const RadarPlot& p) {
   m.range_m(p.polar.range_m);
   m.azimuth_deg(p.polar.azimuth_deg);
   m.elevation_deg(p.polar.elevation_deg);
+  m.elevation_source(static_cast<std::uint8_t>(p.elevation_source));
+  m.has_address(p.has_address);
+  m.address(p.address);
   m.has_mode_c(p.has_mode_c);
   m.mode_c_height_m(p.has_mode_c ? p.mode_c_height_m : 0.0);
   m.has_mode_3a(p.has_mode_3a);

@@ -42,6 +42,15 @@ struct Polar {
   double elevation_deg = 0.0; ///< above the site's local horizontal, degrees, (-90, 90)
 };
 
+/// Where a plot's elevation comes from. Only a measured elevation is a measurement of the
+/// radar's; a derived one is an estimate from a height (e.g. Mode C), and `kNone` means the
+/// elevation field carries nothing (a 2-D radar with no height information).
+enum class ElevationSource : std::uint8_t {
+  kMeasured = 0,     ///< measured by a 3-D radar (or its measured 3-D height, CAT048 I110)
+  kFromModeC = 1,    ///< derived from the Mode C pressure altitude (2-D radar): approximate
+  kNone = 2,         ///< no elevation (2-D radar, no height): the field is meaningless
+};
+
 /// One radar plot (a detection, possibly already tracked by the radar's own tracker).
 struct RadarPlot {
   SensorId sensor = 0;
@@ -49,6 +58,9 @@ struct RadarPlot {
   TrackNumber track_number = 0;  ///< radar's own track number, meaningful when has_track_number
   Time time = 0.0;               ///< measurement time (the radar's time stamp)
   Polar polar;                   ///< measured range/azimuth/elevation
+  ElevationSource elevation_source = ElevationSource::kMeasured;  ///< what polar.elevation_deg is
+  bool has_address = false;
+  Icao24 address = 0;            ///< Mode S 24-bit aircraft address, meaningful when has_address
   bool has_mode_c = false;
   double mode_c_height_m = kNaN; ///< Mode C barometric (pressure) altitude, metres (FL × 30.48)
   bool has_mode_3a = false;
