@@ -30,6 +30,7 @@ if(NOT RADREG_LIB_ONLY AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeL
 endif()
 if(NOT RADREG_LIB_ONLY)
   add_subdirectory(package)
+  add_subdirectory(regression)
 endif()
 if(RADREG_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
