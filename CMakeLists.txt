@@ -34,6 +34,11 @@ endif()
 
 include(GNUInstallDirs)
 
+# The dependency order of the rooms (tools -> daemon -> lib/io -> lib), checked at every build.
+add_custom_target(layering ALL
+  COMMAND ${CMAKE_COMMAND} -DRADREG_SOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake
+  COMMENT "Checking the layering of lib/, daemon/ and tools/" VERBATIM)
+
 add_subdirectory(lib)
 add_subdirectory(tools)  # tools/common is built even with RADREG_LIB_ONLY (no DDS in it)
 if(NOT RADREG_LIB_ONLY)

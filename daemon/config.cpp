@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <set>
 
-#include "common/json_reader.hpp"
+#include "io/json_reader.hpp"
 
 namespace radreg {
 

@@ -3,7 +3,7 @@
 #include <cstring>
 #include <iostream>
 
-#include "common/json_reader.hpp"
+#include "io/json_reader.hpp"
 #include "config.hpp"
 #include "dds/node.hpp"
 #include "log.hpp"

@@ -12,7 +12,7 @@
 #include <cmath>
 #include <ctime>
 
-#include "common/json_reader.hpp"
+#include "io/json_reader.hpp"
 #include "dds/adapter.hpp"
 #include "radregPubSubTypes.h"
 

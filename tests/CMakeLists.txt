@@ -35,3 +35,12 @@ endif()
 if(RADREG_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
+
+# The layering check (cmake/check_layering.cmake) passes on the tree, and fails on a tree whose
+# daemon/ includes tools/ and whose lib/ uses threads and lib/io (tests/layering/bad).
+add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DRADREG_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+         -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
+add_test(NAME layering_rejects_a_reverse_dependency COMMAND ${CMAKE_COMMAND}
+         -DRADREG_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/layering/bad -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
+set_tests_properties(layering_rejects_a_reverse_dependency PROPERTIES
+  PASS_REGULAR_EXPRESSION "lib/ is pure computation.*only tools/, daemon/ and tests use lib/io.*daemon/ must not depend on tools/")

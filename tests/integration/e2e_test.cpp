@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/recording.hpp"
-#include "common/scenario_file.hpp"
+#include "io/recording.hpp"
+#include "io/scenario_file.hpp"
 #include "eval/score.hpp"
 #include "geo/correction.hpp"
 #include "harness.hpp"

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/scenario_file.hpp"
+#include "io/scenario_file.hpp"
 #include "harness.hpp"
 #include "probe.hpp"
 #include "state.hpp"

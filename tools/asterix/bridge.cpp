@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "asterix/time_of_day.hpp"
-#include "common/json_reader.hpp"
+#include "io/json_reader.hpp"
 
 namespace radreg::bridge {
 

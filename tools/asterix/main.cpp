@@ -24,7 +24,7 @@
 #include "asterix/bridge.hpp"
 #include "asterix/decoder.hpp"
 #include "asterix/recording.hpp"
-#include "common/json_reader.hpp"
+#include "io/json_reader.hpp"
 #include "dds/adapter.hpp"
 #include "dds/node.hpp"
 #include "radregPubSubTypes.h"

@@ -15,10 +15,10 @@
 #include <map>
 #include <sstream>
 
-#include "common/json_reader.hpp"
+#include "io/json_reader.hpp"
 #include "common/eval_report.hpp"
-#include "common/recording.hpp"
-#include "common/scenario_file.hpp"
+#include "io/recording.hpp"
+#include "io/scenario_file.hpp"
 #include "config.hpp"
 #include "engine.hpp"
 #include "eval/score.hpp"

@@ -10,7 +10,7 @@
 #include <mutex>
 #include <thread>
 
-#include "common/recording.hpp"
+#include "io/recording.hpp"
 #include "dds/adapter.hpp"
 #include "dds/node.hpp"
 #include "radregPubSubTypes.h"

@@ -18,8 +18,8 @@
 
 #include "asterix/encoder.hpp"
 #include "asterix/time_of_day.hpp"
-#include "common/json_reader.hpp"
-#include "common/scenario_file.hpp"
+#include "io/json_reader.hpp"
+#include "io/scenario_file.hpp"
 #include "dds/adapter.hpp"
 #include "dds/node.hpp"
 #include "geo/frames.hpp"

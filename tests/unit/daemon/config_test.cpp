@@ -1,10 +1,11 @@
 #include "config.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 
-#include "common/json_reader.hpp"
+#include "io/json_reader.hpp"
 
 using namespace radreg;
 
@@ -20,7 +21,9 @@ const char* kGood = R"({
 })";
 
 std::string write(const std::string& text) {
-  const std::string path = ::testing::TempDir() + "radregd_test.json";
+  // one file per process and call: ctest runs the tests of this file in parallel processes
+  static int n = 0;
+  const std::string path = ::testing::TempDir() + "radregd_test_" + std::to_string(::getpid()) + "_" + std::to_string(n++) + ".json";
   std::ofstream(path) << text;
   return path;
 }
@@ -74,7 +77,7 @@ TEST(Config, RejectsUnknownKeysNamingThem) {
 
 TEST(Config, RejectsBadValuesNamingFileAndKey) {
   std::string e = error_of(with(kGood, "\"lat_deg\": 47.0", "\"lat_deg\": 147.0"));
-  EXPECT_NE(e.find("radregd_test.json"), std::string::npos) << e;
+  EXPECT_NE(e.find("radregd_test_"), std::string::npos) << e;
   EXPECT_NE(e.find("'radars[0].site.lat_deg'"), std::string::npos) << e;
   EXPECT_NE(e.find("out of range"), std::string::npos) << e;
   e = error_of(with(kGood, "\"domain_id\": 5", "\"domain_id\": 300"));

@@ -4,7 +4,7 @@
 
 #include <Eigen/Geometry>
 
-#include "common/scenario_file.hpp"
+#include "io/scenario_file.hpp"
 #include "eval/score.hpp"
 
 using namespace radreg;

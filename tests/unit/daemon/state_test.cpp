@@ -81,7 +81,7 @@ TEST(State, CorruptFileIsReportedAndIgnored) {
 
 TEST(State, WrongVersionOrBadValuesAreIgnored) {
   StateDir d;
-  std::ofstream(state_file(d.dir.string())) << R"({ "radreg_state_version": 99, "radars": [] })";
+  std::ofstream(state_file(d.dir.string())) << R"({ "format": "radreg-bias-state", "version": 99, "radars": [] })";
   LoadedState l = load_state(d.dir.string(), radars());
   EXPECT_TRUE(l.entries.empty());
   ASSERT_EQ(l.problems.size(), 1u);

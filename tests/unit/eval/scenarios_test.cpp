@@ -9,7 +9,7 @@
 #include "association/associator.hpp"
 #include "association/pairing.hpp"
 #include "common/eval_report.hpp"
-#include "common/scenario_file.hpp"
+#include "io/scenario_file.hpp"
 #include "errormodel/residuals.hpp"
 #include "eval/association_score.hpp"
 #include "eval/error_model_report.hpp"

@@ -10,8 +10,8 @@
 #include <map>
 #include <set>
 
-#include "common/json_reader.hpp"
-#include "common/scenario_file.hpp"
+#include "io/json_reader.hpp"
+#include "io/scenario_file.hpp"
 #include "geo/correction.hpp"
 
 using namespace radreg;

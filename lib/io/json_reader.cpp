@@ -1,20 +1,105 @@
-#include "common/json_reader.hpp"
+#include "io/json_reader.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
+#include <vector>
 
 namespace radreg {
+
+namespace {
+
+/// The key path of the value being parsed, and the keys already seen in each open object (for
+/// duplicate keys: nlohmann keeps the last one silently, radreg rejects them).
+struct ParseTracker {
+  struct Level {
+    bool object = false;
+    std::set<std::string> keys;
+    std::string name;  // this level's key (or [index]) in its parent
+    std::size_t index = 0;
+  };
+  std::vector<Level> stack;
+  std::string pending_key;
+  std::string duplicate;
+
+  std::string path() const {
+    std::string p;
+    for (std::size_t i = 1; i < stack.size(); ++i) {
+      const std::string& n = stack[i].name;
+      if (!p.empty() && n.front() != '[') p += '.';
+      p += n;
+    }
+    if (!pending_key.empty() && !stack.empty() && stack.back().object) p += (p.empty() ? "" : ".") + pending_key;
+    return p;
+  }
+  std::string child_name() {
+    if (stack.empty()) return "";
+    Level& top = stack.back();
+    if (top.object) return pending_key;
+    return "[" + std::to_string(top.index++) + "]";
+  }
+};
+
+}  // namespace
+
+nlohmann::json parse_json_text(const std::string& text, const std::string& name) {
+  ParseTracker t;
+  auto cb = [&t](int depth, nlohmann::json::parse_event_t ev, nlohmann::json& parsed) {
+    (void)depth;
+    using E = nlohmann::json::parse_event_t;
+    switch (ev) {
+      case E::object_start:
+      case E::array_start: {
+        ParseTracker::Level l;
+        l.object = ev == E::object_start;
+        l.name = t.child_name();
+        t.pending_key.clear();
+        t.stack.push_back(std::move(l));
+        break;
+      }
+      case E::key: {
+        const std::string k = parsed.get<std::string>();
+        if (!t.stack.back().keys.insert(k).second && t.duplicate.empty()) {
+          t.pending_key = k;
+          t.duplicate = t.path();
+        }
+        t.pending_key = k;
+        break;
+      }
+      case E::object_end:
+      case E::array_end:
+        t.stack.pop_back();
+        t.pending_key.clear();
+        break;
+      case E::value:
+        if (!t.stack.empty() && !t.stack.back().object) ++t.stack.back().index;
+        t.pending_key.clear();
+        break;
+    }
+    return true;
+  };
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text, cb, true, /*ignore_comments=*/false);
+  } catch (const nlohmann::json::parse_error& e) {
+    const std::string where = t.path();
+    throw ConfigError(name + ": not valid JSON" + (where.empty() ? "" : " at key '" + where + "'") + ": " + e.what());
+  } catch (const nlohmann::json::exception& e) {  // e.g. a number too large for a double (1e400)
+    const std::string where = t.path();
+    throw ConfigError(name + ": " + (where.empty() ? "" : "key '" + where + "': ") + "value not representable (" + e.what() + ")");
+  }
+  if (!t.duplicate.empty()) throw ConfigError(name + ": key '" + t.duplicate + "': duplicate key (each key may appear once)");
+  return j;
+}
 
 nlohmann::json read_json_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": cannot open file");
-  try {
-    return nlohmann::json::parse(in, nullptr, true, /*ignore_comments=*/false);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw ConfigError(path + ": not valid JSON: " + e.what());
-  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_json_text(ss.str(), path);
 }
 
 JsonObject::JsonObject(const nlohmann::json& j, std::string file, std::string path)
@@ -112,6 +197,10 @@ void JsonObject::numbers(std::string_view key, double* out, std::size_t n, doubl
     if (!std::isfinite(out[i]) || out[i] < lo || out[i] > hi)
       fail(key, "element " + std::to_string(i) + " out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   }
+}
+
+void JsonObject::ignore_rest() {
+  for (auto it = j_.begin(); it != j_.end(); ++it) seen_.push_back(it.key());
 }
 
 void JsonObject::finish() const {

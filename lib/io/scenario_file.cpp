@@ -1,11 +1,11 @@
-#include "common/scenario_file.hpp"
+#include "io/scenario_file.hpp"
 
 #include <zlib.h>
 
 #include <filesystem>
 #include <stdexcept>
 
-#include "common/json_reader.hpp"
+#include "io/json_reader.hpp"
 
 namespace radreg {
 

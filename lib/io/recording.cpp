@@ -1,4 +1,4 @@
-#include "common/recording.hpp"
+#include "io/recording.hpp"
 
 #include <fstream>
 #include <stdexcept>

@@ -22,8 +22,11 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Reads and parses a JSON file; throws ConfigError "FILE: ..." on I/O or syntax errors.
+/// Reads and parses a JSON file; throws ConfigError "FILE: ..." on I/O or syntax errors, on a
+/// duplicate key and on a number a double cannot hold, naming the key path where it can.
 nlohmann::json read_json_file(const std::string& path);
+/// The same for text already read (`name` names it in messages).
+nlohmann::json parse_json_text(const std::string& text, const std::string& name);
 
 /// A cursor on one JSON object: reads keys, checks types and ranges, and at the end rejects any
 /// key that was not read.
@@ -46,6 +49,10 @@ class JsonObject {
   void numbers(std::string_view key, double* out, std::size_t n, double lo, double hi);
   /// Throws for any key never asked for.
   void finish() const;
+  /// Counts `key` as read (for a value the caller checked itself).
+  void mark_read(std::string_view key) { seen_.emplace_back(key); }
+  /// Counts every key as read (an entry the caller skips as a whole).
+  void ignore_rest();
 
   [[noreturn]] void fail(std::string_view key, const std::string& what) const;
   std::string key_path(std::string_view key) const;

@@ -1,0 +1,1 @@
+#include "common/child_process.hpp"

@@ -1,0 +1,2 @@
+#include <thread>
+#include "io/json_reader.hpp"

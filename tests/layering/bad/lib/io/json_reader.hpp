@@ -1,0 +1,1 @@
+// lib/io of the bad tree
