@@ -13,6 +13,7 @@ function(radreg_unit_test area)
   endif()
   add_executable(test_${area} ${_src})
   target_link_libraries(test_${area} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main radreg_warnings)
+  target_include_directories(test_${area} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
   target_compile_definitions(test_${area} PRIVATE
     RADREG_TEST_DATA="${RADREG_TEST_DATA}" RADREG_SHARED="${RADREG_SHARED}")
   gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

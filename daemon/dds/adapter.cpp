@@ -1,6 +1,7 @@
 #include "dds/adapter.hpp"
 
-#include <Eigen/Geometry>
+#include "geo/so3.hpp"
+
 
 #include <cmath>
 
@@ -133,8 +134,7 @@ msg::BiasEstimate to_msg(const BiasEstimate& b) {
   auto& r = m.rigid();
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) r.rotation()[static_cast<std::size_t>(i * 3 + j)] = b.bias.rigid.rotation(i, j);
-  const Eigen::AngleAxisd aa(b.bias.rigid.rotation);
-  const Eigen::Vector3d rv = aa.axis() * aa.angle() * 180.0 / M_PI;
+  const Eigen::Vector3d rv = so3::log_deg(b.bias.rigid.rotation);
   for (std::size_t i = 0; i < 3; ++i) {
     r.translation_m()[i] = b.bias.rigid.translation_m[static_cast<int>(i)];
     r.rotation_vector_deg()[i] = rv[static_cast<int>(i)];

@@ -43,12 +43,12 @@ using Genome = Eigen::Matrix<double, 6, 1>;
 
 Genome encode(const RigidBias& b) {
   Genome g;
-  g.head<3>() = rotation_log(b.rotation);
+  g.head<3>() = so3::log(b.rotation);
   g.tail<3>() = b.translation_m;
   return g;
 }
 
-RigidBias decode(const Genome& g) { return {rotation_exp(g.head<3>()), g.tail<3>()}; }
+RigidBias decode(const Genome& g) { return {so3::exp(g.head<3>()), g.tail<3>()}; }
 
 // Robust spread of each gene over a set of genomes: 1.4826 × median absolute deviation.
 Genome robust_spread(const std::vector<Genome>& gs) {

@@ -19,11 +19,6 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Mat6 = RigidMatrix;
 using Mat36 = Eigen::Matrix<double, 3, 6>;
 
-Mat3 skew(const Vec3& v) {
-  Mat3 s;
-  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return s;
-}
 }  // namespace
 
 KalmanHRegistration::KalmanHRegistration(const Prior& prior, const KalmanHConfig& cfg)
@@ -63,7 +58,7 @@ void KalmanHRegistration::update(Time time, std::span<const MatchedPair> slice) 
     const Vec3 q = rot_ * pr.adsb_enu_m;
     const Vec3 z = m - q - tr_;
     Mat36 h;
-    h.leftCols<3>() = -skew(q) / kL;
+    h.leftCols<3>() = -so3::hat(q) / kL;
     h.rightCols<3>() = Mat3::Identity();
     const Mat3 j = polar_to_enu_jacobian(pr.radar);
     Mat3 r = j * polar_var.asDiagonal() * j.transpose();
@@ -84,7 +79,7 @@ void KalmanHRegistration::update(Time time, std::span<const MatchedPair> slice) 
   p_ = info.ldlt().solve(Mat6::Identity());
   p_ = 0.5 * (p_ + p_.transpose());
   const Vec6 dx = p_ * y;
-  rot_ = rotation_exp(dx.head<3>() / kL) * rot_;
+  rot_ = so3::exp(dx.head<3>() / kL) * rot_;
   tr_ += dx.tail<3>();
 }
 

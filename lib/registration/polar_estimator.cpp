@@ -161,6 +161,21 @@ Polar predict_polar(const MatchedPair& pair, const PolarBias& b) {
           t.elevation_deg + b.elevation_offset_deg};
 }
 
+Eigen::Matrix<double, 3, kPolarParams> polar_model_jacobian(const MatchedPair& pair, const PolarBias& bias) {
+  PairData d;
+  relinearise(pair, d, bias.time_offset_s);
+  const Lin l = evaluate(d, to_internal(bias), bias.time_offset_s);
+  Eigen::Matrix<double, 3, kPolarParams> j = Eigen::Matrix<double, 3, kPolarParams>::Zero();
+  j(0, 0) = 1.0;
+  j(0, 1) = l.j01;
+  j(0, 4) = l.j04;
+  j(1, 2) = 1.0;
+  j(1, 4) = l.j14;
+  j(2, 3) = 1.0;
+  j(2, 4) = l.j24;
+  return j;
+}
+
 namespace {
 
 // The data of one fit with its Δt linearisation reference.

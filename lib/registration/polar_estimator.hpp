@@ -94,4 +94,9 @@ PolarFit estimate_polar_bias(const PairSubset& pairs, const Prior& prior,
 /// angles in degrees; used by tests and by model scoring.
 Polar predict_polar(const MatchedPair& pair, const PolarBias& bias);
 
+/// The Jacobian the estimator uses: d(range m, azimuth rad, elevation rad)/d(r₀ m, g, α₀ rad,
+/// ε₀ rad, Δt s) of predict_polar at `bias` (internal units: angles in radians). Exposed for its
+/// finite-difference test.
+Eigen::Matrix<double, 3, kPolarParams> polar_model_jacobian(const MatchedPair& pair, const PolarBias& bias);
+
 }  // namespace radreg

@@ -1,5 +1,7 @@
 #include "registration/rigid_estimator.hpp"
 
+#include "registration/rigid_normal.hpp"
+
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
@@ -22,62 +24,6 @@ constexpr std::size_t kCoarsePairs = 4096;  // coarse stage of the refit
 constexpr std::size_t kScalePairs = 1024;   // MAD scale during the iterations
 constexpr std::size_t kFinalScalePairs = 8192;  // MAD scale of the final estimate
 
-Mat3 skew(const Vec3& v) {
-  Mat3 s;
-  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return s;
-}
-
-// Normal equations Σ Jᵀ diag(w) J, Σ Jᵀ diag(w) e for J = [−[d]×, I] (3×6), w per ENU axis,
-// accumulated in scalars. Row k of J: (0, d_z, −d_y, 1, 0, 0), (−d_z, 0, d_x, 0, 1, 0),
-// (d_y, −d_x, 0, 0, 0, 1).
-struct Normal6 {
-  double h00 = 0, h01 = 0, h02 = 0, h11 = 0, h12 = 0, h22 = 0;
-  double h04 = 0, h05 = 0, h13 = 0, h15 = 0, h23 = 0, h24 = 0;
-  double w0 = 0, w1 = 0, w2 = 0;
-  double g0 = 0, g1 = 0, g2 = 0, g3 = 0, g4 = 0, g5 = 0;
-
-  void add(const Vec3& d, const Vec3& w, const Vec3& e) {
-    const double dx = d.x(), dy = d.y(), dz = d.z(), a = w.x(), b = w.y(), c = w.z();
-    h00 += b * dz * dz + c * dy * dy;
-    h01 -= c * dx * dy;
-    h02 -= b * dx * dz;
-    h11 += a * dz * dz + c * dx * dx;
-    h12 -= a * dy * dz;
-    h22 += a * dy * dy + b * dx * dx;
-    h04 -= b * dz;
-    h05 += c * dy;
-    h13 += a * dz;
-    h15 -= c * dx;
-    h23 -= a * dy;
-    h24 += b * dx;
-    w0 += a;
-    w1 += b;
-    w2 += c;
-    const double ae = a * e.x(), be = b * e.y(), ce = c * e.z();
-    g0 += -be * dz + ce * dy;
-    g1 += ae * dz - ce * dx;
-    g2 += -ae * dy + be * dx;
-    g3 += ae;
-    g4 += be;
-    g5 += ce;
-  }
-  Mat6 h() const {
-    Mat6 m;
-    m << h00, h01, h02, 0.0, h04, h05,
-         h01, h11, h12, h13, 0.0, h15,
-         h02, h12, h22, h23, h24, 0.0,
-         0.0, h13, h23, w0, 0.0, 0.0,
-         h04, 0.0, h24, 0.0, w1, 0.0,
-         h05, h15, 0.0, 0.0, 0.0, w2;
-    return m;
-  }
-  Vec6 g() const {
-    Vec6 v;
-    v << g0, g1, g2, g3, g4, g5;
-    return v;
-  }
-};
 
 }  // namespace
 
@@ -164,7 +110,7 @@ void refine_and_covariance(const PairSubset& pairs, std::span<const Vec3> meas,
   auto irls = [&](std::span<const std::uint32_t> idx, int max_it, double tol) {
     for (int it = 0; it < max_it; ++it) {
       estimate_sigma(idx, kScalePairs);
-      Normal6 ne;
+      RigidNormal6 ne;
       const Vec3 inv_s2 = sigma.cwiseAbs2().cwiseInverse();
       for (std::uint32_t i : idx) {
         const Vec3 q = rot * pairs[i].adsb_enu_m;
@@ -178,7 +124,7 @@ void refine_and_covariance(const PairSubset& pairs, std::span<const Vec3> meas,
       const Vec6 delta = ldlt.solve(ne.g());
       if (!delta.allFinite()) return;
       // Update, rotating about c: x ↦ exp(δω)(x − c) + c + δt'.
-      const Mat3 dr = rotation_exp(delta.head<3>());
+      const Mat3 dr = so3::exp(delta.head<3>());
       rot = dr * rot;
       tr = dr * (tr - c) + c + delta.tail<3>();
       ++fit.refine_iterations;
@@ -195,7 +141,7 @@ void refine_and_covariance(const PairSubset& pairs, std::span<const Vec3> meas,
   estimate_sigma(all, kFinalScalePairs);
   // Covariance (Huber sandwich) and CRLB at the estimate, centred parameters, then shifted to
   // the origin: δt = δt' + [c]× δω.
-  Normal6 na, nb, nf;
+  RigidNormal6 na, nb, nf;
   const Vec3 inv_s2 = sigma.cwiseAbs2().cwiseInverse();
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 q = rot * pairs[i].adsb_enu_m;
@@ -215,7 +161,7 @@ void refine_and_covariance(const PairSubset& pairs, std::span<const Vec3> meas,
   }
   const Mat6 a = na.h(), b = nb.h(), f = nf.h();
   Mat6 t = Mat6::Identity();
-  t.block<3, 3>(3, 0) = skew(c);
+  t.block<3, 3>(3, 0) = so3::hat(c);
   const Mat6 crlb_c = f.ldlt().solve(Mat6::Identity());
   const Mat6 ainv = a.ldlt().solve(Mat6::Identity());
   const Mat6 sandwich = ainv * b * ainv.transpose();

@@ -1,5 +1,7 @@
 #include "registration/rigid_fit.hpp"
 
+#include "geo/so3.hpp"
+
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <algorithm>
@@ -7,31 +9,6 @@
 #include <numbers>
 
 namespace radreg {
-
-Mat3 rotation_exp(const Vec3& omega) {
-  const double angle = omega.norm();
-  if (angle < 1e-12) {
-    // First order: I + [ω]× (exact to 1e-24), re-orthonormalisation unnecessary at this size.
-    Mat3 r = Mat3::Identity();
-    r(0, 1) = -omega.z();
-    r(0, 2) = omega.y();
-    r(1, 0) = omega.z();
-    r(1, 2) = -omega.x();
-    r(2, 0) = -omega.y();
-    r(2, 1) = omega.x();
-    return r;
-  }
-  return Eigen::AngleAxisd(angle, omega / angle).toRotationMatrix();
-}
-
-Vec3 rotation_log(const Mat3& r) {
-  const Eigen::AngleAxisd aa(r);
-  return aa.axis() * aa.angle();
-}
-
-double rotation_distance_deg(const Mat3& a, const Mat3& b) {
-  return rotation_log(a.transpose() * b).norm() * 180.0 / std::numbers::pi;
-}
 
 RigidTransform kabsch(std::span<const Vec3> from, std::span<const Vec3> to) {
   const std::size_t n = std::min(from.size(), to.size());
@@ -86,7 +63,7 @@ RigidTransform refine_rigid(std::span<const Vec3> from, std::span<const Vec3> to
       g += w * d.cross(e);
       esum += w * e;
     }
-    const Vec3 omega0 = rotation_log(cur.rotation);
+    const Vec3 omega0 = so3::log(cur.rotation);
     h.diagonal().array() += lambda;
     g -= lambda * omega0;
     // Tiny diagonal loading keeps a rank-deficient (collinear, λ = 0) problem solvable: the
@@ -94,7 +71,7 @@ RigidTransform refine_rigid(std::span<const Vec3> from, std::span<const Vec3> to
     h.diagonal().array() += 1e-12 * (h.trace() + 1.0);
     const Vec3 domega = h.ldlt().solve(g);
     const Vec3 dt = esum / wsum;
-    const Mat3 dr = rotation_exp(domega);
+    const Mat3 dr = so3::exp(domega);
     cur.rotation = dr * cur.rotation;
     cur.translation_m = dr * (cur.translation_m - c) + c + dt;
   }

@@ -10,6 +10,7 @@
 #include <span>
 
 #include "geo/frames.hpp"
+#include "geo/so3.hpp"
 #include "types/bias.hpp"
 
 namespace radreg {
@@ -34,13 +35,6 @@ struct RigidTransform {
 /// The rigid bias as a transform true ↦ measured, and back.
 inline RigidTransform to_transform(const RigidBias& b) { return {b.rotation, b.translation_m}; }
 inline RigidBias to_bias(const RigidTransform& t) { return {t.rotation, t.translation_m}; }
-
-/// Rotation matrix of a rotation vector (axis × angle, radians): exp of its skew matrix.
-Mat3 rotation_exp(const Vec3& omega_rad);
-/// Rotation vector (axis × angle, radians, angle in [0, π]) of a rotation matrix.
-Vec3 rotation_log(const Mat3& r);
-/// Angle (degrees) of the rotation a⁻¹·b: how far apart two rotations are.
-double rotation_distance_deg(const Mat3& a, const Mat3& b);
 
 /// Least-squares rigid fit to ≈ R·from + t over corresponding points (Kabsch/Umeyama without
 /// scale, SVD of the 3×3 cross-covariance, reflection excluded). Needs ≥ 3 points; for collinear

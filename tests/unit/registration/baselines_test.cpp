@@ -77,11 +77,11 @@ TEST(KalmanH, ConvergesToThePlantedRigidBias) {
   const KalmanHResult r = kalman_h_register(d.pairs, prior);
   EXPECT_GT(r.slices, 150u);
   EXPECT_GT(r.pairs_used, d.pairs.size() * 99 / 100);
-  EXPECT_LT(rotation_distance_deg(r.bias.rotation, c.rigid.rotation), 0.01);
+  EXPECT_LT(so3::distance_deg(r.bias.rotation, c.rigid.rotation), 0.01);
   EXPECT_LT(synth::max_displacement_m(r.bias, c.rigid, d.pairs), 40.0);
   // The error is consistent with the filter's covariance (nominal noise = true noise here).
   Eigen::Matrix<double, 6, 1> err;
-  err.head<3>() = rotation_log(c.rigid.rotation * r.bias.rotation.transpose());
+  err.head<3>() = so3::log(c.rigid.rotation * r.bias.rotation.transpose());
   err.tail<3>() = c.rigid.translation_m - r.bias.translation_m;
   EXPECT_LT(err.dot(r.covariance.ldlt().solve(err)), 22.5);  // χ²₆ 99.9 %
   // And the covariance shrank from the prior's (1°, 2 km).

@@ -66,7 +66,7 @@ TEST(Genetic, PicksTheBestCandidateAndBeatsTheirMean) {
   // Close to the planted bias, and closer than the average candidate.
   const RigidBias& truth = s.data.truth.rigid;
   const double disp = synth::max_displacement_m(ga.best, truth, s.data.pairs);
-  EXPECT_LT(rotation_distance_deg(ga.best.rotation, truth.rotation), 0.03);
+  EXPECT_LT(so3::distance_deg(ga.best.rotation, truth.rotation), 0.03);
   EXPECT_LT(disp, 80.0);
   double mean_disp = 0.0;
   for (const RigidBias& b : s.biases) mean_disp += synth::max_displacement_m(b, truth, s.data.pairs);
@@ -141,14 +141,14 @@ TEST(RigidEstimator, PipelineRecoversPaperScenario2Bias) {
   EXPECT_LT(synth::max_displacement_m(fit.ga_bias, c.rigid, d.pairs), 80.0);
   const double disp = synth::max_displacement_m(fit.bias, c.rigid, d.pairs);
   EXPECT_LT(disp, 25.0);
-  EXPECT_LT(rotation_distance_deg(fit.bias.rotation, c.rigid.rotation), 0.005);
+  EXPECT_LT(so3::distance_deg(fit.bias.rotation, c.rigid.rotation), 0.005);
   // Estimated noise ≈ the planted σ.
   EXPECT_NEAR(fit.noise_sigma_m.x(), 50.0, 3.0);
   EXPECT_NEAR(fit.noise_sigma_m.y(), 100.0, 6.0);
   EXPECT_NEAR(fit.noise_sigma_m.z(), 100.0, 6.0);
   // The error is consistent with the reported covariance: (δω, δt) with R = exp(δω)·R̂.
   Eigen::Matrix<double, 6, 1> err;
-  err.head<3>() = rotation_log(c.rigid.rotation * fit.bias.rotation.transpose());
+  err.head<3>() = so3::log(c.rigid.rotation * fit.bias.rotation.transpose());
   err.tail<3>() = c.rigid.translation_m - fit.bias.translation_m;
   const double nis = err.dot(fit.covariance.ldlt().solve(err));
   EXPECT_LT(nis, 22.5);  // χ²₆ 99.9 %

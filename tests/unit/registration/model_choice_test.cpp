@@ -100,7 +100,7 @@ TEST(EstimateBias, EndToEndCartesian) {
   EXPECT_EQ(r.tracks_used, 40u);
   EXPECT_EQ(r.pairs_used, d.pairs.size());
   // Close to the truth.
-  EXPECT_LT(rotation_distance_deg(r.bias.rigid.rotation, d.truth.rigid.rotation), 0.005);
+  EXPECT_LT(so3::distance_deg(r.bias.rigid.rotation, d.truth.rigid.rotation), 0.005);
   EXPECT_LT(synth::max_displacement_m(r.bias.rigid, d.truth.rigid, d.pairs), 25.0);
   // Residuals: the systematic part is gone; what remains is the noise (√(50² + 100² + 100²)).
   EXPECT_GT(r.before.enu_rms_m, 500.0);

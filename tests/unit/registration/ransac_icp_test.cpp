@@ -38,7 +38,7 @@ Clouds make_clouds(std::size_t tracks, std::uint64_t seed) {
 // largest displacement over the pairs (m).
 std::pair<double, double> error(const RigidTransform& align, const synth::Data& d) {
   const RigidBias b = to_bias(align.inverse());
-  return {rotation_distance_deg(b.rotation, d.truth.rigid.rotation),
+  return {so3::distance_deg(b.rotation, d.truth.rigid.rotation),
           synth::max_displacement_m(b, d.truth.rigid, d.pairs)};
 }
 
@@ -50,7 +50,7 @@ std::pair<double, double> error(const RigidTransform& align, const synth::Data& 
 TEST(Icp, RecoversPlantedTransformFromBadStartWithRansacInit) {
   const Clouds c = make_clouds(12, 5);
   // A bad start: 8° and 50 km off. ICP from there alone lands in a wrong local optimum ...
-  const RigidTransform bad{rotation_exp(Vec3(0.3, 0.2, 1.0).normalized() * 8.0 * synth::kDeg),
+  const RigidTransform bad{so3::exp(Vec3(0.3, 0.2, 1.0).normalized() * 8.0 * synth::kDeg),
                            Vec3(50e3, -50e3, 0.0)};
   IcpConfig ic;
   ic.max_iterations = 50;
@@ -87,7 +87,7 @@ TEST(Icp, TimeCorrespondencesAgreeWithNearestNeighbours) {
   const IcpResult b = icp_align(c.radar, c.adsb, r.transform, tm);
   EXPECT_LT(error(a.transform, c.data).second, 50.0);
   EXPECT_LT(error(b.transform, c.data).second, 50.0);
-  EXPECT_LT(rotation_distance_deg(a.transform.rotation, b.transform.rotation), 0.02);
+  EXPECT_LT(so3::distance_deg(a.transform.rotation, b.transform.rotation), 0.02);
 }
 
 TEST(Icp, PerTrackCoarseBiasOfATurningTrack) {
@@ -106,7 +106,7 @@ TEST(Icp, PerTrackCoarseBiasOfATurningTrack) {
     std::vector<MatchedPair> own;
     for (std::size_t i : t.pair_index) own.push_back(c.data.pairs[i]);
     const RigidBias b = to_bias(icp.transform.inverse());
-    EXPECT_LT(rotation_distance_deg(b.rotation, c.data.truth.rigid.rotation), 0.25);
+    EXPECT_LT(so3::distance_deg(b.rotation, c.data.truth.rigid.rotation), 0.25);
     EXPECT_LT(synth::max_displacement_m(b, c.data.truth.rigid, own), 120.0);
   }
 }
@@ -157,7 +157,7 @@ TEST(Ransac, StraightTrackUsesTranslationOnlyHypotheses) {
   EXPECT_TRUE(r.translation_only);
   EXPECT_TRUE(r.success);
   const RigidBias b = to_bias(r.transform.inverse());
-  EXPECT_LT(rotation_distance_deg(b.rotation, Mat3::Identity()), 0.1);
+  EXPECT_LT(so3::distance_deg(b.rotation, Mat3::Identity()), 0.1);
   EXPECT_LT(synth::max_displacement_m(b, d.truth.rigid, d.pairs), 60.0);
 }
 

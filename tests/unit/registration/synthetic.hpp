@@ -53,7 +53,7 @@ struct Data {
 inline RigidBias random_rigid(Rng& rng, double angle_deg, const Vec3& t) {
   Vec3 axis(rng.normal(), rng.normal(), rng.normal());
   axis.normalize();
-  return {rotation_exp(axis * angle_deg * kDeg), t};
+  return {so3::exp(axis * angle_deg * kDeg), t};
 }
 
 /// Paper scenario 2-like rigid bias: 0.3° about a random axis, [200, 200, 400] m.

@@ -93,3 +93,39 @@ TEST(MotionModel, ProcessNoiseIsTheIntegralOfTheContinuousNoise) {
 
 }  // namespace
 }  // namespace radreg
+
+// The transition matrix is the Jacobian of the motion's flow: checked with the generic
+// finite-difference helper against an independent RK4 integration of ẋ = [v; Ω v] (Ω the turn).
+#include "finite_diff.hpp"
+
+namespace radreg {
+namespace {
+State6 flow_rk4(const State6& x0, double dt, double w_rad) {
+  auto deriv = [w_rad](const State6& s) {
+    State6 d;
+    d << s(3), s(4), s(5), -w_rad * s(4), w_rad * s(3), 0.0;
+    return d;
+  };
+  State6 x = x0;
+  const int n = 2000;
+  const double h = dt / n;
+  for (int i = 0; i < n; ++i) {
+    const State6 k1 = deriv(x), k2 = deriv(x + 0.5 * h * k1), k3 = deriv(x + 0.5 * h * k2), k4 = deriv(x + h * k3);
+    x += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  return x;
+}
+}  // namespace
+
+TEST(Jacobian, TransitionMatrixIsTheFlowsJacobian) {
+  State6 x;
+  x << 12e3, -30e3, 9e3, 180.0, -120.0, 4.0;
+  for (double rate : {0.0, 0.7, -3.0, 6.0}) {
+    const MotionModel m{rate, 1.0, 0.1};
+    auto f = [&](const Eigen::VectorXd& s) -> Eigen::VectorXd { return flow_rk4(State6(s), 8.0, rate * kDeg); };
+    const auto c = test::check_jacobian(f, Eigen::VectorXd(x), transition_matrix(m, 8.0), 1.0);
+    EXPECT_LT(c.max_abs_error, 1e-7) << c.report;
+  }
+}
+
+}  // namespace radreg
