@@ -27,7 +27,6 @@ double quantile_sorted(const std::vector<double>& v, double q) {
   return v[i] + f * (v[i + 1] - v[i]);
 }
 
-constexpr double kMadToSigma = 1.482602218505602;  // 1 / Phi^-1(3/4)
 constexpr double kTruncated3 = 0.986581;           // sd of N(0,1) truncated to [-3, 3]
 
 }  // namespace
@@ -35,6 +34,25 @@ constexpr double kTruncated3 = 0.986581;           // sd of N(0,1) truncated to 
 double median(std::span<const double> x) { return quantile_sorted(finite_sorted(x), 0.5); }
 
 double mad_sigma(std::span<const double> x) { return robust_summary(x).mad_sigma; }
+
+double median_inplace(std::vector<double>& v) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double d) { return !std::isfinite(d); }), v.end());
+  if (v.empty()) return 0.0;
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  if (v.size() % 2 == 1) return *mid;
+  const double hi = *mid;
+  const double lo = *std::max_element(v.begin(), mid);
+  return 0.5 * (lo + hi);
+}
+
+double mad_sigma(std::span<const double> x, std::vector<double>& s) {
+  s.assign(x.begin(), x.end());
+  const double med = median_inplace(s);
+  if (s.empty()) return 0.0;
+  for (double& v : s) v = std::abs(v - med);
+  return kMadToSigma * median_inplace(s);
+}
 
 RobustSummary robust_summary(std::span<const double> x) {
   RobustSummary s;

@@ -1,9 +1,13 @@
-// Robust summary of a sample (e.g. one residual component): location and noise level that a few
-// gross errors (wrong associations, outliers) do not move.
+// Robust statistics, the one home of them in radreg: location and noise level of a sample (e.g.
+// one residual component) that a few gross errors (wrong associations, outliers) do not move,
+// and the Huber weights of the robust estimators. Every function ignores non-finite values.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <span>
+#include <vector>
 
 namespace radreg {
 
@@ -26,9 +30,27 @@ struct RobustSummary {
 /// Robust summary of the finite values of x. n = 0 (all fields 0) for no finite value.
 RobustSummary robust_summary(std::span<const double> x);
 
+/// 1 / Φ⁻¹(3/4): MAD × this is the standard deviation of a normal sample.
+inline constexpr double kMadToSigma = 1.482602218505602;
+
 /// Median of the finite values (0 when there are none).
 double median(std::span<const double> x);
-/// 1.4826 x median absolute deviation of the finite values.
+/// kMadToSigma × median absolute deviation of the finite values (0 when there are none).
 double mad_sigma(std::span<const double> x);
+/// The same without allocating once `scratch` has grown (the estimators' inner loops).
+double mad_sigma(std::span<const double> x, std::vector<double>& scratch);
+/// Median of the finite values of v, reordering v (it keeps only them). 0 when there are none.
+double median_inplace(std::vector<double>& v);
+
+/// Huber IRLS weight ψ(u)/u for a normalised residual u: 1 inside ±k, k/|u| outside.
+inline double huber_weight(double u, double k) {
+  return k / std::max(std::abs(u), k);  // branchless: the sign of u is unpredictable
+}
+
+/// Huber loss ρ(u): u²/2 inside ±k, k(|u| − k/2) outside.
+inline double huber_loss(double u, double k) {
+  const double a = u < 0.0 ? -u : u;
+  return a <= k ? 0.5 * a * a : k * (a - 0.5 * k);
+}
 
 }  // namespace radreg

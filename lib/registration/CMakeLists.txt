@@ -1,1 +1,1 @@
-radreg_area(registration radreg_geo radreg_types Eigen3::Eigen)
+radreg_area(registration radreg_errormodel radreg_geo radreg_types Eigen3::Eigen)

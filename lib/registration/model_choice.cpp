@@ -8,7 +8,8 @@
 #include <utility>
 
 #include "registration/residuals.hpp"
-#include "registration/robust.hpp"
+#include "errormodel/robust.hpp"
+#include "registration/covariance_bound.hpp"
 #include "registration/track_clouds.hpp"
 
 namespace radreg {

@@ -9,7 +9,8 @@
 #include <vector>
 
 #include "geo/frames.hpp"
-#include "registration/robust.hpp"
+#include "errormodel/robust.hpp"
+#include "registration/covariance_bound.hpp"
 
 namespace radreg {
 namespace {

@@ -12,7 +12,8 @@
 #include "registration/pair_subset.hpp"
 #include "types/random.hpp"
 #include "registration/rigid_fit.hpp"
-#include "registration/robust.hpp"
+#include "errormodel/robust.hpp"
+#include "registration/covariance_bound.hpp"
 
 namespace radreg {
 namespace {

@@ -1,4 +1,4 @@
-#include "registration/robust.hpp"
+#include "registration/covariance_bound.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -6,24 +6,6 @@
 #include <cmath>
 
 namespace radreg {
-
-double median_inplace(std::vector<double>& v) {
-  if (v.empty()) return 0.0;
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  if (v.size() % 2 == 1) return *mid;
-  const double hi = *mid;
-  const double lo = *std::max_element(v.begin(), mid);
-  return 0.5 * (lo + hi);
-}
-
-double mad_sigma(std::span<const double> x, std::vector<double>& s) {
-  if (x.empty()) return 0.0;
-  s.assign(x.begin(), x.end());
-  const double med = median_inplace(s);
-  for (double& v : s) v = std::abs(v - med);
-  return 1.4826 * median_inplace(s);
-}
 
 Eigen::MatrixXd floor_to_bound(const Eigen::MatrixXd& cov, const Eigen::MatrixXd& bound) {
   const Eigen::LLT<Eigen::MatrixXd> llt(bound);
