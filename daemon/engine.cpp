@@ -200,7 +200,7 @@ void RadarEngine::drain_inbox() {
 namespace {
 void fill_polar(const PolarFit& f, BiasEstimate& e) {
   e.bias.polar = f.bias;
-  for (int k = 0; k < 5; ++k) {
+  for (int k = 0; k < kPolarParams; ++k) {
     const auto i = static_cast<std::size_t>(k);
     e.polar_sigma[i] = std::sqrt(std::max(0.0, f.covariance(k, k)));
     e.polar_sqrt_crlb[i] = std::sqrt(std::max(0.0, f.crlb(k, k)));

@@ -69,7 +69,7 @@ nlohmann::json estimate_json(const BiasEstimate& b) {
   return j;
 }
 
-void booleans(JsonObject& o, std::string_view key, std::array<bool, 5>& out, const nlohmann::json& raw) {
+void booleans(JsonObject& o, std::string_view key, PolarArray<bool>& out, const nlohmann::json& raw) {
   if (!raw.contains(std::string(key))) o.fail(key, "required key is missing");
   const auto& v = raw.at(std::string(key));
   if (!v.is_array() || v.size() != out.size()) o.fail(key, "expected an array of 5 booleans");
@@ -124,8 +124,8 @@ BiasEstimate estimate_from(JsonObject& e, const nlohmann::json& raw, SensorId id
     pb.azimuth_offset_deg = p.number("azimuth_offset_deg", -360, 360);
     pb.elevation_offset_deg = p.number("elevation_offset_deg", -90, 90);
     pb.time_offset_s = p.number("time_offset_s", -1e6, 1e6);
-    p.numbers("sigma", b.polar_sigma.data(), 5, 0.0, 1e6);
-    p.numbers("sqrt_crlb", b.polar_sqrt_crlb.data(), 5, 0.0, 1e6);
+    p.numbers("sigma", b.polar_sigma.data(), kPolarParams, 0.0, 1e6);
+    p.numbers("sqrt_crlb", b.polar_sqrt_crlb.data(), kPolarParams, 0.0, 1e6);
     booleans(p, "held", b.polar_held, raw.at("polar"));
     p.finish();
   }

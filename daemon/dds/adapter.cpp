@@ -148,7 +148,7 @@ msg::BiasEstimate to_msg(const BiasEstimate& b) {
   p.azimuth_offset_deg(b.bias.polar.azimuth_offset_deg);
   p.elevation_offset_deg(b.bias.polar.elevation_offset_deg);
   p.time_offset_s(b.bias.polar.time_offset_s);
-  for (std::size_t i = 0; i < 5; ++i) {
+  for (std::size_t i = 0; i < kPolarParams; ++i) {
     p.sigma()[i] = b.polar_sigma[i];
     p.sqrt_crlb()[i] = b.polar_sqrt_crlb[i];
     p.held()[i] = b.polar_held[i];
@@ -177,7 +177,7 @@ BiasEstimate from_msg(const msg::BiasEstimate& m) {
   for (std::size_t i = 0; i < 6; ++i) b.rigid_sqrt_crlb[i] = m.rigid().sqrt_crlb()[i];
   const auto& p = m.polar();
   b.bias.polar = {p.range_offset_m(), p.range_gain(), p.azimuth_offset_deg(), p.elevation_offset_deg(), p.time_offset_s()};
-  for (std::size_t i = 0; i < 5; ++i) {
+  for (std::size_t i = 0; i < kPolarParams; ++i) {
     b.polar_sigma[i] = p.sigma()[i];
     b.polar_sqrt_crlb[i] = p.sqrt_crlb()[i];
     b.polar_held[i] = p.held()[i];

@@ -88,9 +88,9 @@ BiasEstimate bias_from_json(const nlohmann::json& j) {
   const auto p = j.at("polar").get<std::vector<double>>();
   if (p.size() != 5) throw std::runtime_error("polar must have 5 elements");
   b.bias.polar = {p[0], p[1], p[2], p[3], p[4]};
-  b.polar_sigma = j.at("polar_sigma").get<std::array<double, 5>>();
-  b.polar_sqrt_crlb = j.at("polar_sqrt_crlb").get<std::array<double, 5>>();
-  b.polar_held = j.at("polar_held").get<std::array<bool, 5>>();
+  b.polar_sigma = j.at("polar_sigma").get<PolarArray<double>>();
+  b.polar_sqrt_crlb = j.at("polar_sqrt_crlb").get<PolarArray<double>>();
+  b.polar_held = j.at("polar_held").get<PolarArray<bool>>();
   if (j.contains("rigid_cov_colmajor")) {
     const auto c = j.at("rigid_cov_colmajor").get<std::vector<double>>();
     if (c.size() != 36) throw std::runtime_error("rigid_cov_colmajor must have 36 elements");

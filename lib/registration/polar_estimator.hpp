@@ -45,15 +45,6 @@
 
 namespace radreg {
 
-/// Index of each polar bias parameter in vectors and matrices.
-enum PolarParam : int {
-  kRangeOffset = 0,      ///< r₀, metres
-  kRangeGain = 1,        ///< g, dimensionless
-  kAzimuthOffset = 2,    ///< α₀, degrees
-  kElevationOffset = 3,  ///< ε₀, degrees
-  kTimeOffset = 4,       ///< Δt, seconds
-};
-inline constexpr int kPolarParams = 5;
 using PolarVector = Eigen::Matrix<double, kPolarParams, 1>;
 using PolarMatrix = Eigen::Matrix<double, kPolarParams, kPolarParams>;
 

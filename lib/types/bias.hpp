@@ -37,6 +37,25 @@ struct PolarBias {
   double time_offset_s = 0.0;
 };
 
+/// Index of each polar bias parameter in vectors, matrices and arrays (BiasEstimate, the
+/// estimator, DDS, recordings): always in this order.
+enum PolarParam : int {
+  kRangeOffset = 0,      ///< r₀, metres
+  kRangeGain = 1,        ///< g, dimensionless
+  kAzimuthOffset = 2,    ///< α₀, degrees
+  kElevationOffset = 3,  ///< ε₀, degrees
+  kTimeOffset = 4,       ///< Δt, seconds
+};
+inline constexpr int kPolarParams = 5;
+/// Per-parameter values of the polar model, indexed by PolarParam.
+template <class T>
+using PolarArray = std::array<T, kPolarParams>;
+/// Name and unit of each parameter, indexed by PolarParam ("range_offset", "m"), for messages,
+/// recordings and reports.
+inline constexpr const char* kPolarParamNames[kPolarParams] = {"range_offset", "range_gain", "azimuth_offset",
+                                                               "elevation_offset", "time_offset"};
+inline constexpr const char* kPolarParamUnits[kPolarParams] = {"m", "", "deg", "deg", "s"};
+
 enum class BiasModel { kNone = 0, kRigid = 1, kPolar = 2 };
 
 /// The bias currently applied to one radar's measurements.
@@ -59,10 +78,10 @@ struct BiasEstimate {
   Eigen::Matrix<double, 6, 6> rigid_cov = Eigen::Matrix<double, 6, 6>::Zero();
   /// square root of the Cramér-Rao bound of the rigid fit, same order (not on DDS)
   std::array<double, 6> rigid_sqrt_crlb{};
-  /// polar parameters in the order range offset m, gain, azimuth deg, elevation deg, time s
-  std::array<double, 5> polar_sigma{};
-  std::array<double, 5> polar_sqrt_crlb{};
-  std::array<bool, 5> polar_held{};
+  /// polar parameters, indexed by PolarParam (units: m, 1, deg, deg, s)
+  PolarArray<double> polar_sigma{};
+  PolarArray<double> polar_sqrt_crlb{};
+  PolarArray<bool> polar_held{};
   std::uint32_t tracks_used = 0;
   std::uint32_t points_used = 0;
   double residual_before_m = 0.0;     ///< RMS 3-D radar - ADS-B distance before correction
