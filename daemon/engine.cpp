@@ -65,12 +65,13 @@ double median_residual(const Bias& bias, std::span<const MatchedPair> pairs) {
 
 }  // namespace
 
-RadarEngine::RadarEngine(const RadarConfig& radar, const DaemonConfig& cfg)
+RadarEngine::RadarEngine(const RadarConfig& radar, const FilterConfig& filter, const BiasConfig& bias)
     : radar_(radar),
-      filter_cfg_(cfg.filter),
-      bias_cfg_(cfg.bias),
+      filter_cfg_(filter),
+      bias_cfg_(bias),
       frame_(radar.site),
-      associator_(frame_, associator_config(radar, cfg.filter)),
+      tracker_(TrackerConfig{filter.settings(), filter.track_timeout_s}),
+      associator_(frame_, associator_config(radar, filter)),
       prior_(prior_of(radar)) {
   reg_cfg_.min_pairs = bias_cfg_.min_pairs;
   auto none = std::make_shared<BiasSnapshot>();
@@ -83,28 +84,19 @@ bool RadarEngine::on_plot(const RadarPlot& p, FilteredTrack& out, Reject& reject
   const std::shared_ptr<const BiasSnapshot> snap = bias_.load(std::memory_order_acquire);
   const Corrected c = correct(snap->estimate.bias, p.time, p.polar);
 
-  auto it = tracks_.find(p.track_number);
-  if (it == tracks_.end()) it = tracks_.emplace(p.track_number, Track{TrackFilter(filter_settings()), 0.0}).first;
-  Track& tr = it->second;
-  if (tr.filter.initialized() && c.time <= tr.filter.time()) {
+  const TrackUpdate u = tracker_.on_numbered(p.track_number, Measurement{c.time, c.polar, snap->noise});
+  if (!u.track) {
     reject = Reject::kOutOfOrder;
     return false;
   }
-  if (!tr.filter.initialized() || c.time - tr.last > filter_cfg_.track_timeout_s) {
-    tr.filter = TrackFilter(filter_settings());
-    tr.filter.init(c.time, c.polar, snap->noise);
-  } else if (!tr.filter.update(c.time, c.polar, snap->noise)) {
-    reject = Reject::kOutOfOrder;
-    return false;
-  }
-  tr.last = c.time;
+  const TrackFilter& f = u.track->filter;
 
   out.sensor = radar_.id;
   out.track_number = p.track_number;
   out.time = c.time;
-  out.enu_m = tr.filter.position();
-  out.vel_enu_mps = tr.filter.velocity();
-  out.cov = tr.filter.covariance();
+  out.enu_m = f.position();
+  out.vel_enu_mps = f.velocity();
+  out.cov = f.covariance();
   out.position = frame_.enu_to_geodetic(out.enu_m);
   out.polar = enu_to_polar(out.enu_m);
   const auto a = snap->associations.find(p.track_number);
@@ -113,13 +105,8 @@ bool RadarEngine::on_plot(const RadarPlot& p, FilteredTrack& out, Reject& reject
   out.bias_version = snap->estimate.version;
 
   if (p.time > latest_time_.load(std::memory_order_relaxed)) latest_time_.store(p.time, std::memory_order_relaxed);
-  // prune tracks not updated for a while (amortised: once per track timeout of data time)
-  if (c.time - last_prune_ > filter_cfg_.track_timeout_s) {
-    for (auto t = tracks_.begin(); t != tracks_.end();)
-      t = c.time - t->second.last > filter_cfg_.track_timeout_s ? tracks_.erase(t) : std::next(t);
-    last_prune_ = c.time;
-  }
-  track_count_.store(tracks_.size(), std::memory_order_relaxed);
+  tracker_.drain_deleted([](TrackNumber) {});
+  track_count_.store(tracker_.size(), std::memory_order_relaxed);
 
   bool kept;
   {
@@ -131,16 +118,6 @@ bool RadarEngine::on_plot(const RadarPlot& p, FilteredTrack& out, Reject& reject
   new_plots_.fetch_add(1, std::memory_order_relaxed);
   reject = Reject::kNone;
   return true;
-}
-
-FilterSettings RadarEngine::filter_settings() const {
-  FilterSettings f;
-  f.model = filter_cfg_.model;
-  f.cv = filter_cfg_.cv;
-  f.ema = filter_cfg_.ema;
-  f.imm = filter_cfg_.imm;
-  f.alpha_beta = filter_cfg_.alpha_beta;
-  return f;
 }
 
 void RadarEngine::on_adsb(const AdsbReport& a) {

@@ -26,7 +26,7 @@
 #include "association/associator.hpp"
 #include "geo/frames.hpp"
 #include "registration/registration.hpp"
-#include "tracking/kalman.hpp"
+#include "tracking/tracker.hpp"
 #include "types/bias.hpp"
 #include "types/pairs.hpp"
 #include "types/track.hpp"
@@ -54,7 +54,7 @@ struct WorkerResult {
 
 class RadarEngine {
  public:
-  RadarEngine(const RadarConfig& radar, const DaemonConfig& cfg);
+  RadarEngine(const RadarConfig& radar, const FilterConfig& filter, const BiasConfig& bias);
 
   SensorId id() const { return radar_.id; }
   const RadarConfig& radar() const { return radar_; }
@@ -92,11 +92,6 @@ class RadarEngine {
   Time latest_adsb_time() const { return latest_adsb_.load(std::memory_order_relaxed); }
 
  private:
-  struct Track {
-    TrackFilter filter;
-    Time last = 0.0;
-  };
-  FilterSettings filter_settings() const;
   /// The configured estimator on the window's pairs; false when it gives no estimate.
   bool estimate(const std::vector<MatchedPair>& pairs, WorkerResult& r);
 
@@ -108,8 +103,7 @@ class RadarEngine {
   RadarFrame frame_;
 
   // hot-path state (single thread)
-  std::unordered_map<TrackNumber, Track> tracks_;
-  Time last_prune_ = 0.0;
+  Tracker tracker_;
   std::atomic<std::size_t> track_count_{0};
   std::atomic<Time> latest_time_{0.0};
   std::atomic<Time> latest_adsb_{0.0};
@@ -121,7 +115,7 @@ class RadarEngine {
   std::atomic<std::size_t> new_plots_{0};
   std::atomic<std::uint64_t> inbox_dropped_{0};
   std::atomic<std::uint64_t> assoc_started_{0};
-  std::array<std::atomic<std::uint64_t>, 5> assoc_ended_{};
+  std::array<std::atomic<std::uint64_t>, kAssociationEndReasons> assoc_ended_{};
   void count(const std::vector<AssociationEvent>& events);
 
   // worker state: association and the sliding window of matched pairs

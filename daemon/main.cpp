@@ -37,8 +37,9 @@ int main(int argc, char** argv) {
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
   try {
     radreg::DaemonConfig cfg = radreg::load_config(config_path);
+    for (const auto& w : cfg.warnings) radreg::log::warn(w);
     if (check_only) {
-      std::cout << config_path << ": configuration is valid (" << cfg.radars.size() << " radar(s))\n";
+      std::cout << config_path << ": configuration is valid (" << cfg.restart.radars.size() << " radar(s))\n";
       return 0;
     }
     radreg::Service service(std::move(cfg));

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "config.hpp"
+#include "counters.hpp"
 #include "dds/node.hpp"
 #include "engine.hpp"
 #include "latency.hpp"
@@ -27,23 +28,6 @@
 #include "validate.hpp"
 
 namespace radreg {
-
-/// Counters of one input topic, by outcome.
-struct TopicCounters {
-  std::atomic<std::uint64_t> received{0};
-  std::atomic<std::uint64_t> accepted{0};
-  std::array<std::atomic<std::uint64_t>, static_cast<std::size_t>(Reject::kCount)> rejected{};
-};
-
-/// The settings that SIGHUP may change while running (read by every thread as a snapshot).
-struct LiveSettings {
-  InputConfig input;
-  bool wall_clock = true;  ///< input.time_reference == "wall"
-  double status_period_s = 1.0;
-  double max_age_s = 3600.0;
-  double recompute_interval_s = 5.0;
-  std::size_t min_new_pairs = 200;
-};
 
 class Service {
  public:
@@ -62,11 +46,10 @@ class Service {
     std::mutex hot_mu;  ///< serialises on_plot per radar (DDS may call from several threads)
   };
   TimeWindow time_window(const LiveSettings& l) const;
-  static std::shared_ptr<const LiveSettings> live_from(const DaemonConfig& c);
   void note_time(double t);
   void worker_loop();
   void publish_status();
-  void reject(TopicCounters& c, Reject r, const std::string& detail);
+  void reject(Counter c, Reject r, const std::string& detail);
   void restore_state();
   void save_state_now();
   void reload_config();
@@ -80,15 +63,11 @@ class Service {
   dds::fdds::DataWriter* w_status_ = nullptr;
   std::unique_ptr<dds::fdds::DataReaderListener> l_plot_, l_adsb_;
 
-  TopicCounters plots_, adsb_;
-  std::atomic<std::uint64_t> tracks_published_{0}, bias_published_{0}, status_published_{0};
-  std::atomic<std::uint64_t> bias_attempts_{0}, bias_rejected_by_guard_{0};
+  Counters counters_;
   std::atomic<double> data_clock_{0.0};
   LatencyHistogram latency_;
   log::RateLimited bad_input_log_{5, std::chrono::seconds(60)};
 
-  std::atomic<std::uint64_t> state_saved_{0}, state_save_errors_{0}, state_restored_{0}, state_ignored_{0};
-  std::atomic<std::uint64_t> reloads_{0}, reload_errors_{0};
   std::atomic<std::int64_t> worker_heartbeat_ns_{0};
   std::mutex state_mu_;
   std::atomic<std::shared_ptr<const LiveSettings>> live_;

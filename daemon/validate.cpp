@@ -4,24 +4,6 @@
 
 namespace radreg {
 
-std::string_view reject_name(Reject r) {
-  switch (r) {
-    case Reject::kNone: return "none";
-    case Reject::kNonFinite: return "non_finite";
-    case Reject::kRange: return "range";
-    case Reject::kAzimuth: return "azimuth";
-    case Reject::kElevation: return "elevation";
-    case Reject::kPosition: return "position";
-    case Reject::kTimeFuture: return "time_future";
-    case Reject::kTimePast: return "time_past";
-    case Reject::kUnknownSensor: return "unknown_sensor";
-    case Reject::kOutOfOrder: return "out_of_order";
-    case Reject::kNoTrackNumber: return "no_track_number";
-    case Reject::kCount: break;
-  }
-  return "?";
-}
-
 namespace {
 Reject check_time(double t, const TimeWindow& w) {
   if (t > w.reference + w.max_future_s) return Reject::kTimeFuture;

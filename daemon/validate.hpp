@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string_view>
 
+#include "types/enum_names.hpp"
 #include "types/samples.hpp"
 
 namespace radreg {
@@ -24,7 +25,22 @@ enum class Reject : std::uint8_t {
   kCount
 };
 
-std::string_view reject_name(Reject r);
+inline constexpr EnumName<Reject> kRejectNames[] = {
+    {Reject::kNone, "none"},
+    {Reject::kNonFinite, "non_finite"},
+    {Reject::kRange, "range"},
+    {Reject::kAzimuth, "azimuth"},
+    {Reject::kElevation, "elevation"},
+    {Reject::kPosition, "position"},
+    {Reject::kTimeFuture, "time_future"},
+    {Reject::kTimePast, "time_past"},
+    {Reject::kUnknownSensor, "unknown_sensor"},
+    {Reject::kOutOfOrder, "out_of_order"},
+    {Reject::kNoTrackNumber, "no_track_number"},
+};
+static_assert(std::size(kRejectNames) == static_cast<std::size_t>(Reject::kCount));
+
+inline std::string_view reject_name(Reject r) { return enum_name(kRejectNames, r); }
 
 struct TimeWindow {
   double reference = 0.0;  ///< the time samples are compared with

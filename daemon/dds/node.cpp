@@ -1,5 +1,7 @@
 #include "dds/node.hpp"
 
+#include "dds/reader.hpp"
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
@@ -121,7 +123,7 @@ fdds::DataWriter* Node::writer(fdds::Topic* t, Stream s, int depth) {
 fdds::DataReader* Node::reader(fdds::Topic* t, Stream s, fdds::DataReaderListener* l, int depth) {
   fdds::DataReaderQos q = fdds::DATAREADER_QOS_DEFAULT;
   apply(q, s, depth);
-  auto* r = subscriber_->create_datareader(t, q, l, fdds::StatusMask::data_available());
+  auto* r = subscriber_->create_datareader(t, q, l, listener_mask());
   if (!r) throw DdsError("cannot create a reader on " + t->get_name());
   return r;
 }

@@ -58,6 +58,7 @@
 #include "geo/frames.hpp"
 #include "sync/adsb_history.hpp"
 #include "types/pairs.hpp"
+#include "types/enum_names.hpp"
 #include "types/samples.hpp"
 
 namespace radreg {
@@ -90,6 +91,14 @@ enum class AssociationEndReason {
   kOtherFlightWins,          ///< ... and another flight now has more votes (target swap)
   kFlightTakenByOtherTrack,  ///< another radar track reached a higher TMP for the flight
   kTrackTimeout,             ///< the radar track was not seen for track_timeout_s
+};
+inline constexpr int kAssociationEndReasons = 5;
+inline constexpr EnumName<AssociationEndReason> kAssociationEndReasonNames[] = {
+    {AssociationEndReason::kNone, "none"},
+    {AssociationEndReason::kTmpBelowThreshold, "tmp_below_threshold"},
+    {AssociationEndReason::kOtherFlightWins, "other_flight_wins"},
+    {AssociationEndReason::kFlightTakenByOtherTrack, "flight_taken"},
+    {AssociationEndReason::kTrackTimeout, "track_timeout"},
 };
 
 struct AssociationEvent {

@@ -47,6 +47,9 @@ class AlphaBetaFilter {
   void init(Time t, const Polar& z);
   /// Next plot at t ≥ time(). Returns the residual norm |z − x⁻| (m), or kRejected.
   double update(Time t, const Polar& z);
+  /// The same with a Measurement: the α-β filter has no covariance, so the noise is not used.
+  void init(const Measurement& m) { init(m.time, m.polar); }
+  double update(const Measurement& m) { return update(m.time, m.polar); }
 
   Time time() const { return t_; }
   Vec3 position() const { return x_; }

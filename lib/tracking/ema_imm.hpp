@@ -54,6 +54,8 @@ class EmaImmFilter : public ImmCore {
   /// NIS against the combined prediction, or kRejected (same rules as CvFilter).
   double update(const Polar& z, const MeasurementNoise& noise);
   double update(Time t, const Polar& z, const MeasurementNoise& noise);
+  void init(const Measurement& m) { init(m.time, m.polar, m.noise); }
+  double update(const Measurement& m) { return update(m.time, m.polar, m.noise); }
 
   /// The active models (model_count(), mode(i)) are the group's grid models in increasing turn
   /// rate, then the expected model.

@@ -135,6 +135,8 @@ class ImmFilter : public ImmCore {
   /// Returns the NIS of the measurement against the combined prediction, or kRejected.
   double update(const Polar& z, const MeasurementNoise& noise) { return correct(z, noise); }
   double update(Time t, const Polar& z, const MeasurementNoise& noise);
+  void init(const Measurement& m) { init(m.time, m.polar, m.noise); }
+  double update(const Measurement& m) { return update(m.time, m.polar, m.noise); }
 
   ModeVector mode_probabilities() const;
   /// Σ μ_j ω_j over the set, degrees per second.

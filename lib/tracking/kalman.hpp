@@ -72,6 +72,9 @@ class CvFilter {
   /// NIS the measurement would have after predicting to t, state untouched (gating).
   /// Returns kRejected when not initialised or t < time().
   double nis(Time t, const Polar& z, const MeasurementNoise& noise) const;
+  /// The same with a Measurement (tracking/filter.hpp's interface).
+  void init(const Measurement& m) { init(m.time, m.polar, m.noise); }
+  double update(const Measurement& m) { return update(m.time, m.polar, m.noise); }
 
   Time time() const { return t_; }
   const State6& state() const { return x_; }

@@ -23,6 +23,15 @@ struct MeasurementNoise {
   double range_sigma_m = 0.0;       ///< slant range, metres
   double azimuth_sigma_deg = 0.0;   ///< azimuth, degrees
   double elevation_sigma_deg = 0.0; ///< elevation, degrees
+  bool operator==(const MeasurementNoise&) const = default;
+};
+
+/// What every filter is fed (tracking/filter.hpp): one corrected plot (bias already removed) with
+/// the noise the filter should assume for it.
+struct Measurement {
+  Time time = 0.0;         ///< the plot's (corrected) measurement time
+  Polar polar;             ///< the corrected polar measurement
+  MeasurementNoise noise;  ///< its random error, 1σ per polar axis
 };
 
 /// A polar measurement converted into the radar's ENU frame.

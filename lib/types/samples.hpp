@@ -33,6 +33,7 @@ struct Geodetic {
   double lat_deg = 0.0;  ///< latitude, degrees, north positive
   double lon_deg = 0.0;  ///< longitude, degrees, east positive
   double height_m = 0.0; ///< height above the WGS-84 ellipsoid, metres
+  bool operator==(const Geodetic&) const = default;
 };
 
 /// A radar measurement in the radar's own polar frame (see the conventions above).

@@ -25,8 +25,8 @@ struct Setup {
     r.id = 1;
     r.site = {47.48, 8.40, 866.0};
     r.scan_period_s = kScan;
-    cfg.radars = {r};
-    engine = std::make_unique<RadarEngine>(r, cfg);
+    cfg.restart.radars = {r};
+    engine = std::make_unique<RadarEngine>(r, cfg.restart.filter, cfg.restart.bias);
     auto b = std::make_shared<BiasSnapshot>();
     b->estimate.version = 1;
     b->estimate.bias.model = BiasModel::kRigid;

@@ -103,12 +103,12 @@ DaemonConfig config_for(const Scenario& sc, const std::string& config_path) {
   if (!config_path.empty()) cfg = load_config(config_path);
   // the radar of the scenario: site and scan period are what a deployed radreg is configured with
   RadarConfig rc;
-  for (const auto& r : cfg.radars)
+  for (const auto& r : cfg.restart.radars)
     if (r.id == sc.radar.id) rc = r;
   rc.id = sc.radar.id;
   rc.site = sc.radar.site;
   rc.scan_period_s = sc.radar.scan_period_s;
-  cfg.radars = {rc};
+  cfg.restart.radars = {rc};
   return cfg;
 }
 
@@ -124,7 +124,7 @@ struct OfflineResult {
 /// min_new_pairs plots, as the daemon's worker is triggered).
 OfflineResult run_offline(const SimOutput& sim, const DaemonConfig& cfg, bool verbose, const Bias* fixed = nullptr) {
   OfflineResult out;
-  RadarEngine engine(cfg.radars[0], cfg);
+  RadarEngine engine(cfg.restart.radars[0], cfg.restart.filter, cfg.restart.bias);
   if (fixed) {
     auto snap = std::make_shared<BiasSnapshot>(*engine.bias());
     snap->estimate.bias = *fixed;
@@ -141,7 +141,7 @@ OfflineResult run_offline(const SimOutput& sim, const DaemonConfig& cfg, bool ve
     }
     Reject r;
     if (engine.on_plot(sim.plots[ip++].plot, ft, r)) out.tracks.push_back(ft);
-    if (engine.new_plots() >= cfg.bias.min_new_pairs) {
+    if (engine.new_plots() >= cfg.live.bias.min_new_pairs) {
       const auto t0 = std::chrono::steady_clock::now();
       const WorkerResult w = engine.recompute_bias();
       out.bias_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -258,8 +258,8 @@ int main(int argc, char** argv) {
         r.biases = std::move(rec.biases);
       } else {
         DaemonConfig cfg = base;
-        cfg.bias.method = m.bias;
-        cfg.filter.model = m.filter;
+        cfg.restart.bias.method = m.bias;
+        cfg.restart.filter.model = m.filter;
         OfflineResult off = run_offline(sim, cfg, verbose, m.oracle ? &sim.true_bias : nullptr);
         tracks = std::move(off.tracks);
         r.biases = std::move(off.biases);

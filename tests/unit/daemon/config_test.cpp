@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <set>
 
 #include "io/json_reader.hpp"
 
@@ -46,19 +47,19 @@ std::string with(std::string s, const std::string& from, const std::string& to) 
 
 TEST(Config, ParsesValuesAndKeepsDefaults) {
   const DaemonConfig c = load_config(write(kGood));
-  EXPECT_EQ(c.instance, "t");
-  EXPECT_EQ(c.dds.domain_id, 5);
+  EXPECT_EQ(c.restart.instance, "t");
+  EXPECT_EQ(c.restart.dds.domain_id, 5);
   // relative paths are resolved against the config file's folder
-  EXPECT_EQ(c.dds.profiles_file, ::testing::TempDir() + "p.xml");
-  ASSERT_EQ(c.radars.size(), 1u);
-  EXPECT_EQ(c.radars[0].id, 7u);
-  EXPECT_DOUBLE_EQ(c.radars[0].scan_period_s, 6.0);
-  EXPECT_DOUBLE_EQ(c.radars[0].nominal.range_sigma_m, 40.0);
-  EXPECT_DOUBLE_EQ(c.radars[0].nominal.azimuth_sigma_deg, RadarConfig{}.nominal.azimuth_sigma_deg);
-  EXPECT_EQ(c.input.time_reference, "data");
-  EXPECT_DOUBLE_EQ(c.bias.window_s, 600.0);
-  EXPECT_DOUBLE_EQ(c.bias.max_age_s, BiasConfig{}.max_age_s);
-  EXPECT_DOUBLE_EQ(c.status_period_s, 0.5);
+  EXPECT_EQ(c.restart.dds.profiles_file, ::testing::TempDir() + "p.xml");
+  ASSERT_EQ(c.restart.radars.size(), 1u);
+  EXPECT_EQ(c.restart.radars[0].id, 7u);
+  EXPECT_DOUBLE_EQ(c.restart.radars[0].scan_period_s, 6.0);
+  EXPECT_DOUBLE_EQ(c.restart.radars[0].nominal.range_sigma_m, 40.0);
+  EXPECT_DOUBLE_EQ(c.restart.radars[0].nominal.azimuth_sigma_deg, RadarConfig{}.nominal.azimuth_sigma_deg);
+  EXPECT_EQ(c.live.input.time_reference, TimeReference::kData);
+  EXPECT_DOUBLE_EQ(c.restart.bias.window_s, 600.0);
+  EXPECT_DOUBLE_EQ(c.live.bias.max_age_s, BiasSchedule{}.max_age_s);
+  EXPECT_DOUBLE_EQ(c.live.status_period_s, 0.5);
 }
 
 TEST(Config, TheShippedConfigsAreValid) {
@@ -109,4 +110,73 @@ TEST(Config, RejectsBrokenJsonAndMissingFiles) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/radregd.json: cannot open"), std::string::npos);
   }
+}
+
+TEST(Config, OldFlatFilterKeysAreAppliedWithAWarning) {
+  const DaemonConfig c = load_config(write(with(kGood, "\"status_period_s\": 0.5", "\"status_period_s\": 0.5, \"filter\": { \"q_horizontal\": 3.5 }")));
+  EXPECT_DOUBLE_EQ(c.restart.filter.cv.q_horizontal, 3.5);
+  ASSERT_EQ(c.warnings.size(), 1u);
+  EXPECT_NE(c.warnings[0].find("'filter.q_horizontal' is deprecated, use 'filter.cv.q_horizontal'"), std::string::npos)
+      << c.warnings[0];
+  const DaemonConfig n = load_config(write(with(kGood, "\"status_period_s\": 0.5", "\"status_period_s\": 0.5, \"filter\": { \"cv\": { \"q_horizontal\": 3.5 } }")));
+  EXPECT_DOUBLE_EQ(n.restart.filter.cv.q_horizontal, 3.5);
+  EXPECT_TRUE(n.warnings.empty());
+}
+
+TEST(Config, EnumsAreParsedAtLoadTimeWithTheirChoicesInTheMessage) {
+  std::string e = error_of(with(kGood, "\"status_period_s\": 0.5", "\"status_period_s\": 0.5, \"filter\": { \"model\": \"kalman\" }"));
+  EXPECT_NE(e.find("'filter.model': must be one of \"ema-imm\", \"imm\", \"cv\", \"alpha-beta\", \"none\""), std::string::npos) << e;
+  e = error_of(with(kGood, "\"window_s\": 600", "\"window_s\": 600, \"method\": \"best\""));
+  EXPECT_NE(e.find("'bias.method': must be one of \"auto\""), std::string::npos) << e;
+}
+
+TEST(Config, ChangedKeysAreNamedWithWhenTheyApply) {
+  const DaemonConfig a = load_config(write(kGood));
+  DaemonConfig b = a;
+  EXPECT_TRUE(changed_keys(a, b).empty());
+  EXPECT_TRUE(a.restart == b.restart && a.live == b.live);
+  b.restart.radars[0].site.lat_deg += 0.01;
+  b.live.input.max_future_s = 5.0;
+  b.restart.filter.ema_imm.p_stay = 0.9;
+  const auto ch = changed_keys(a, b);
+  ASSERT_EQ(ch.size(), 3u);
+  EXPECT_EQ(ch[0].first, "filter.ema_imm.p_stay");
+  EXPECT_EQ(ch[0].second, Apply::kRestart);
+  EXPECT_EQ(ch[1].first, "input.max_future_s");
+  EXPECT_EQ(ch[1].second, Apply::kLive);
+  EXPECT_EQ(ch[2].first, "radars[0].site.lat_deg");
+  EXPECT_FALSE(a.restart == b.restart);
+  EXPECT_FALSE(a.live == b.live);
+}
+
+TEST(Config, EveryKeyIsDocumentedOnceWithItsDefault) {
+  const auto keys = config_keys();
+  std::set<std::string> seen;
+  for (const auto& k : keys) {
+    EXPECT_TRUE(seen.insert(k.key).second) << "documented twice: " << k.key;
+    EXPECT_FALSE(k.doc.empty()) << k.key;
+  }
+  ASSERT_TRUE(seen.count("bias.window_s"));
+  ASSERT_TRUE(seen.count("radars[].site.lat_deg"));
+  for (const auto& k : keys) {
+    if (k.key == "bias.window_s") {
+      EXPECT_EQ(k.default_value, "1200");
+      EXPECT_EQ(k.unit, "s");
+      EXPECT_EQ(k.apply, Apply::kRestart);
+    }
+    if (k.key == "radars[].site.lat_deg") {
+      EXPECT_TRUE(k.required);
+    }
+    if (k.key == "input.max_past_s") {
+      EXPECT_EQ(k.apply, Apply::kLive);
+    }
+  }
+}
+
+TEST(Config, DuplicateKeysAndOverflowingNumbersNameTheKey) {
+  std::string e = error_of(with(kGood, "\"lat_deg\": 47.0", "\"lat_deg\": 47.0, \"lat_deg\": 48.0"));
+  EXPECT_NE(e.find("'radars[0].site.lat_deg': duplicate key"), std::string::npos) << e;
+  e = error_of(with(kGood, "\"window_s\": 600", "\"window_s\": 1e400"));
+  EXPECT_NE(e.find("radregd_test_"), std::string::npos) << e;
+  EXPECT_NE(e.find("'bias.window_s'"), std::string::npos) << e;
 }

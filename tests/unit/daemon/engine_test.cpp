@@ -16,7 +16,7 @@ DaemonConfig config_for(const Scenario& sc) {
   r.id = sc.radar.id;
   r.site = sc.radar.site;
   r.scan_period_s = sc.radar.scan_period_s;
-  c.radars = {r};
+  c.restart.radars = {r};
   return c;
 }
 /// One radar (id 1) with the default settings.
@@ -25,7 +25,7 @@ DaemonConfig one_radar() {
   RadarConfig r;
   r.id = 1;
   r.site = {47, 8, 500};
-  c.radars = {r};
+  c.restart.radars = {r};
   return c;
 }
 RadarPlot track_plot(TrackNumber tn, double t, const Polar& polar) {
@@ -43,7 +43,7 @@ TEST(Engine, EstimatesTheRigidBiasAndImprovesTracks) {
   const Scenario sc = load_scenario(std::string(RADREG_TEST_DATA) + "/scenarios/e2e-short.json");
   const SimOutput sim = simulate_file(sc);
   const DaemonConfig cfg = config_for(sc);
-  RadarEngine e(cfg.radars[0], cfg);
+  RadarEngine e(cfg.restart.radars[0], cfg.restart.filter, cfg.restart.bias);
   EXPECT_EQ(e.bias()->estimate.version, 0u);
   std::size_t ia = 0;
   std::vector<FilteredTrack> out;
@@ -81,7 +81,7 @@ TEST(Engine, EstimatesTheRigidBiasAndImprovesTracks) {
 
 TEST(Engine, RejectsOutOfOrderPlotsOfATrack) {
   const DaemonConfig cfg = one_radar();
-  RadarEngine e(cfg.radars[0], cfg);
+  RadarEngine e(cfg.restart.radars[0], cfg.restart.filter, cfg.restart.bias);
   RadarPlot p = track_plot(3, 100.0, {50000, 10, 3});
   FilteredTrack ft;
   Reject rj;
@@ -104,7 +104,7 @@ long allocation_count();  // tests/unit/tracking/alloc_counter.cpp, linked into 
 
 TEST(Engine, HotPathAllocatesNothingOnceTracksAndTheInboxAreWarm) {
   const DaemonConfig cfg = one_radar();
-  RadarEngine e(cfg.radars[0], cfg);
+  RadarEngine e(cfg.restart.radars[0], cfg.restart.filter, cfg.restart.bias);
   FilteredTrack ft;
   Reject rj;
   double t = 1000.0;
