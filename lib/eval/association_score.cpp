@@ -33,14 +33,15 @@ bool has_report_near(const std::vector<Time>& times, Time t, double window) {
 AssociationScore score_association(const SimOutput& sim,
                                    std::span<const std::optional<Icao24>> decisions,
                                    const AssociationScoreConfig& config) {
-  if (decisions.size() != sim.plots.size())
+  const std::vector<SimPlot>& plots = sim.radars.at(0).plots;  // the first radar only
+  if (decisions.size() != plots.size())
     throw std::invalid_argument("score_association: one decision per plot is required");
   const auto times = adsb_times(sim);
 
   AssociationScore s;
   std::map<TrackNumber, TrackAssociationScore> tracks;
-  for (std::size_t i = 0; i < sim.plots.size(); ++i) {
-    const SimPlot& p = sim.plots[i];
+  for (std::size_t i = 0; i < plots.size(); ++i) {
+    const SimPlot& p = plots[i];
     if (!p.plot.has_track_number) continue;
     if (p.flight >= sim.flights.size())
       throw std::invalid_argument("score_association: plot with an unknown flight");
@@ -119,9 +120,10 @@ AssociationScore score_association(const SimOutput& sim,
 
 std::vector<std::optional<Icao24>> plot_decisions(const SimOutput& sim,
                                                   const AssociationTimeline& timeline) {
-  std::vector<std::optional<Icao24>> d(sim.plots.size());
-  for (std::size_t i = 0; i < sim.plots.size(); ++i) {
-    const RadarPlot& p = sim.plots[i].plot;
+  const std::vector<SimPlot>& plots = sim.radars.at(0).plots;  // the first radar only
+  std::vector<std::optional<Icao24>> d(plots.size());
+  for (std::size_t i = 0; i < plots.size(); ++i) {
+    const RadarPlot& p = plots[i].plot;
     if (p.has_track_number) d[i] = timeline.flight_at(p.track_number, p.time);
   }
   return d;

@@ -1,8 +1,10 @@
 // Association scored against a simulated scenario's truth: precision and recall of the radar
 // track <-> ADS-B flight association, per radar track and per plot.
 //
-// Truth. The simulator gives every flight one radar track number (SimFlight::track_number) and
-// tags every plot with its flight (SimPlot::flight). The true flight of a plot's track is that
+// Scored on the scenario's first radar (SimOutput::radars[0]).
+//
+// Truth. The simulator gives every flight one radar track number per radar and tags every plot
+// with its flight (SimPlot::flight). The true flight of a plot's track is that
 // flight's icao24 when the flight is cooperative; a non-cooperative flight has NO true ADS-B
 // flight (any association of its track is wrong).
 //
@@ -111,9 +113,9 @@ struct AssociationScore {
   std::vector<TrackAssociationScore> per_track;  ///< sorted by track number
 };
 
-/// Scores per-plot decisions: decisions[i] is the flight plot sim.plots[i]'s track was associated
-/// with at that plot's time (std::nullopt: not associated). decisions.size() must equal
-/// sim.plots.size() (throws std::invalid_argument otherwise). Plots without a track number are
+/// Scores per-plot decisions: decisions[i] is the flight plot sim.radars[0].plots[i]'s track was
+/// associated with at that plot's time (std::nullopt: not associated). decisions.size() must equal
+/// sim.radars[0].plots.size() (throws std::invalid_argument otherwise). Plots without a track number are
 /// skipped (the Associator ignores them).
 AssociationScore score_association(const SimOutput& sim,
                                    std::span<const std::optional<Icao24>> decisions,
@@ -124,7 +126,7 @@ AssociationScore score_association(const SimOutput& sim,
 AssociationScore score_association(const SimOutput& sim, const AssociationTimeline& timeline,
                                    const AssociationScoreConfig& config = {});
 
-/// The per-plot decisions of a timeline, aligned with sim.plots.
+/// The per-plot decisions of a timeline, aligned with sim.radars[0].plots.
 std::vector<std::optional<Icao24>> plot_decisions(const SimOutput& sim,
                                                   const AssociationTimeline& timeline);
 

@@ -18,9 +18,11 @@ PolarMae Accumulator::mae() const {
   return {r / d, a / d, e / d, n};
 }
 
+// Radar 0 only (the evaluator of several radars, false alarms and track-number changes is a
+// rewrite of its own).
 PolarMae score_raw(const SimOutput& sim) {
   Accumulator acc;
-  for (const auto& p : sim.plots) acc.add(p.plot.polar, p.true_polar);
+  for (const auto& p : sim.radars.at(0).plots) acc.add(p.plot.polar, p.true_polar);
   return acc.mae();
 }
 
@@ -28,7 +30,8 @@ TrackScore score_tracks(const SimOutput& sim, const std::vector<FilteredTrack>& 
   TrackScore s;
   s.settle_s = settle_s;
   Accumulator raw, raw_c, raw_n;
-  for (const auto& p : sim.plots) {
+  const std::vector<SimPlot>& plots = sim.radars.at(0).plots;
+  for (const auto& p : plots) {
     if (p.plot.time < t_from) continue;
     raw.add(p.plot.polar, p.true_polar);
     (sim.flights[p.flight].cooperative ? raw_c : raw_n).add(p.plot.polar, p.true_polar);
@@ -38,7 +41,8 @@ TrackScore score_tracks(const SimOutput& sim, const std::vector<FilteredTrack>& 
   s.raw_noncoop = raw_n.mae();
 
   std::unordered_map<TrackNumber, std::size_t> flight_of;
-  for (std::size_t i = 0; i < sim.flights.size(); ++i) flight_of[sim.flights[i].track_number] = i;
+  for (const auto& p : plots)
+    if (p.plot.has_track_number && p.flight < sim.flights.size()) flight_of.emplace(p.plot.track_number, p.flight);
   std::unordered_map<TrackNumber, Time> first;
   for (const auto& t : tracks) {
     auto [it, fresh] = first.try_emplace(t.track_number, t.time);

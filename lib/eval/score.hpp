@@ -37,13 +37,13 @@ struct TrackScore {
   double settle_s = 0.0;
 };
 
-/// Scores filtered tracks (any order) against the scenario's truth. Tracks are matched to
-/// flights by the radar track number that the simulator gave each flight.
+/// Scores filtered tracks (any order) against the scenario's truth, for the scenario's first
+/// radar. Tracks are matched to flights by the radar track number of that radar's plots.
 /// Only states at or after `t_from` count (e.g. a steady state after a warm-up).
 TrackScore score_tracks(const SimOutput& sim, const std::vector<FilteredTrack>& tracks, double settle_s = 0.0,
                         Time t_from = 0.0);
 
-/// Raw plot error only.
+/// Raw plot error only (the first radar's plots).
 PolarMae score_raw(const SimOutput& sim);
 
 }  // namespace radreg

@@ -1,1 +1,1 @@
-radreg_area(sim radreg_geo radreg_types Eigen3::Eigen PkgConfig::GEO)
+radreg_area(sim radreg_sync radreg_geo radreg_types Eigen3::Eigen PkgConfig::GEO)

@@ -64,6 +64,23 @@ class Rng {
   }
   double normal(double mean, double sigma) { return mean + sigma * normal(); }
 
+  /// Exponential with the given mean (> 0): −mean · ln(1 − u), u uniform in [0, 1).
+  double exponential(double mean) { return -mean * std::log1p(-uniform()); }
+
+  /// Poisson with the given mean (>= 0). Knuth's product of uniforms on pieces of mean <= 16
+  /// (a sum of independent Poisson counts is Poisson with the summed mean), so e^−mean never
+  /// underflows. Cost grows with the mean.
+  std::uint64_t poisson(double mean) {
+    std::uint64_t n = 0;
+    while (mean > 0.0) {
+      const double m = mean < 16.0 ? mean : 16.0;
+      mean -= m;
+      const double limit = std::exp(-m);
+      for (double p = uniform(); p > limit; p *= uniform()) ++n;
+    }
+    return n;
+  }
+
  private:
   static std::uint64_t fnv1a(std::string_view s) {
     std::uint64_t h = 1469598103934665603ULL;

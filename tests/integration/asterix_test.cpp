@@ -435,12 +435,12 @@ TEST(AsterixEndToEnd, SimOverUdpThroughTheBridgeIntoRadregd) {
   const std::string scenario = std::string(RADREG_TEST_DATA) + "/scenarios/e2e-short.json";
   const Scenario sc = load_scenario(scenario);
   const SimOutput sim = simulate_file(sc);
-  ASSERT_FALSE(sim.plots.empty());
-  const auto& site = sc.radar.site;
-  const std::string daemon_cfg = run.config(radar_json(1, site.lat_deg, site.lon_deg, site.height_m, sc.radar.scan_period_s));
+  ASSERT_FALSE(sim.radars.at(0).plots.empty());
+  const auto& site = sc.radars.at(0).site;
+  const std::string daemon_cfg = run.config(radar_json(1, site.lat_deg, site.lon_deg, site.height_m, sc.radars.at(0).scan_period_s));
   // the bridge maps the simulator's SAC/SIC 0/1 to radar 1 at the scenario's site; the date is
   // the scenario's UTC date (the first time of day is taken on it)
-  const std::time_t t0 = static_cast<std::time_t>(sim.plots.front().plot.time);
+  const std::time_t t0 = static_cast<std::time_t>(sim.radars.at(0).plots.front().plot.time);
   char date[16];
   std::strftime(date, sizeof date, "%Y-%m-%d", std::gmtime(&t0));
   std::ostringstream radar;
@@ -465,28 +465,30 @@ TEST(AsterixEndToEnd, SimOverUdpThroughTheBridgeIntoRadregd) {
 
   const nlohmann::json st = read_stats(stats);
   // every sample made the trip: nothing lost on loopback UDP, nothing dropped by the bridge
-  EXPECT_EQ(stat(st, "cat048.published"), sim.plots.size());
+  EXPECT_EQ(stat(st, "cat048.published"), sim.radars.at(0).plots.size());
   EXPECT_EQ(stat(st, "cat021.published"), sim.adsb.size());
-  EXPECT_EQ(stat(st, "cat048.elevation.i110"), sim.plots.size());
+  EXPECT_EQ(stat(st, "cat048.elevation.i110"), sim.radars.at(0).plots.size());
   EXPECT_EQ(stat(st, "decode.error"), 0u);
 
-  ASSERT_TRUE(Probe::eventually([&] { return probe.tracks().size() >= sim.plots.size(); }, 20s))
-      << probe.tracks().size() << " of " << sim.plots.size() << " filtered states";
+  ASSERT_TRUE(Probe::eventually([&] { return probe.tracks().size() >= sim.radars.at(0).plots.size(); }, 20s))
+      << probe.tracks().size() << " of " << sim.radars.at(0).plots.size() << " filtered states";
   ASSERT_TRUE(Probe::eventually([&] { return !probe.biases().empty(); }, 10s)) << "no BiasEstimate published";
   daemon.signal(SIGTERM);
   EXPECT_EQ(daemon.wait_exit(20s), 0);
 
   const std::vector<FilteredTrack> tracks = probe.tracks();
-  EXPECT_EQ(tracks.size(), sim.plots.size());
+  EXPECT_EQ(tracks.size(), sim.radars.at(0).plots.size());
   std::set<TrackNumber> seen;
   for (const auto& t : tracks) {
     EXPECT_EQ(t.sensor, 1u);
     seen.insert(t.track_number);
   }
-  for (const auto& f : sim.flights) EXPECT_TRUE(seen.count(f.track_number)) << "no filtered track for " << f.track_number;
+  std::set<TrackNumber> numbers;  // every flight's track number (the one on its plots)
+  for (const auto& p : sim.radars.at(0).plots) numbers.insert(p.plot.track_number);
+  for (const TrackNumber tn : numbers) EXPECT_TRUE(seen.count(tn)) << "no filtered track for " << tn;
   // the measurements survived the ASTERIX quantisation (range 1/256 NM, azimuth 360/2^16 deg,
   // I110 height 25 ft, time 1/128 s): the corrected tracks beat the raw plots as over DDS
-  const TrackScore s = score_tracks(sim, tracks, 3 * sc.radar.scan_period_s);
+  const TrackScore s = score_tracks(sim, tracks, 3 * sc.radars.at(0).scan_period_s);
   EXPECT_EQ(s.unmatched, 0u);
   EXPECT_LT(s.filtered.range_m, s.raw.range_m);
   EXPECT_LT(s.filtered_biased.elevation_deg, 0.5 * s.raw.elevation_deg);

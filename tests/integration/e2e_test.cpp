@@ -26,7 +26,7 @@ TEST(EndToEnd, FilteredTracksForEveryRadarTrackAndBetterThanRaw) {
   const std::string scenario = std::string(RADREG_TEST_DATA) + "/scenarios/e2e-short.json";
   const Scenario sc = load_scenario(scenario);
   const SimOutput sim = simulate_file(sc);
-  const std::string cfg = run.config(radar_json(1, sc.radar.site.lat_deg, sc.radar.site.lon_deg, sc.radar.site.height_m, 4.0));
+  const std::string cfg = run.config(radar_json(1, sc.radars.at(0).site.lat_deg, sc.radars.at(0).site.lon_deg, sc.radars.at(0).site.height_m, 4.0));
 
   Process daemon({kBin + "/daemon/radregd", "--config", cfg}, (run.dir / "radregd.log").string());
   ASSERT_TRUE(daemon.started());
@@ -46,11 +46,13 @@ TEST(EndToEnd, FilteredTracksForEveryRadarTrackAndBetterThanRaw) {
   // every radar track of the scenario has filtered states, and one state per plot arrived
   std::set<TrackNumber> seen;
   for (const auto& t : r.tracks) seen.insert(t.track_number);
-  for (const auto& f : sim.flights) EXPECT_TRUE(seen.count(f.track_number)) << "no filtered track for " << f.track_number;
-  EXPECT_EQ(r.tracks.size(), sim.plots.size());
+  std::set<TrackNumber> numbers;  // every flight's track number (the one on its plots)
+  for (const auto& p : sim.radars.at(0).plots) numbers.insert(p.plot.track_number);
+  for (const TrackNumber tn : numbers) EXPECT_TRUE(seen.count(tn)) << "no filtered track for " << tn;
+  EXPECT_EQ(r.tracks.size(), sim.radars.at(0).plots.size());
   ASSERT_FALSE(r.biases.empty()) << "no BiasEstimate published";
 
-  const TrackScore s = score_tracks(sim, r.tracks, 3 * sc.radar.scan_period_s);
+  const TrackScore s = score_tracks(sim, r.tracks, 3 * sc.radars.at(0).scan_period_s);
   EXPECT_EQ(s.unmatched, 0u);
   EXPECT_LT(s.filtered.range_m, s.raw.range_m);
   EXPECT_LT(s.filtered.azimuth_deg, s.raw.azimuth_deg);
@@ -62,8 +64,8 @@ TEST(EndToEnd, FilteredTracksForEveryRadarTrackAndBetterThanRaw) {
   EXPECT_LT(s.filtered_biased.elevation_deg, 0.5 * s.filtered_unbiased.elevation_deg);
   // the published bias converged to the truth: its effect within 15 m everywhere in coverage
   const BiasEstimate& last = r.biases.back();
-  for (const auto& p : sim.plots) {
-    const Corrected a = correct(last.bias, p.plot.time, p.plot.polar), b = correct(sim.true_bias, p.plot.time, p.plot.polar);
+  for (const auto& p : sim.radars.at(0).plots) {
+    const Corrected a = correct(last.bias, p.plot.time, p.plot.polar), b = correct(sim.radars.at(0).bias.base(), p.plot.time, p.plot.polar);
     ASSERT_LT((polar_to_enu(a.polar) - polar_to_enu(b.polar)).norm(), 15.0);
   }
   // radreg-eval on the recording agrees with the offline run of the same engine (steady state)

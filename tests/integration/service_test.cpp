@@ -122,7 +122,7 @@ TEST(Service, RestartAfterSigkillRestoresTheBiasAndResumesQuickly) {
   const Scenario sc = load_scenario(scenario);
   const fs::path state = run.dir / "state";
   fs::create_directories(state);
-  const std::string cfg = run.config(radar_json(1, sc.radar.site.lat_deg, sc.radar.site.lon_deg, sc.radar.site.height_m, 4.0),
+  const std::string cfg = run.config(radar_json(1, sc.radars.at(0).site.lat_deg, sc.radars.at(0).site.lon_deg, sc.radars.at(0).site.height_m, 4.0),
                                      ", \"state_dir\": \"" + state.string() + "\"");
   std::uint32_t version_before = 0;
   // one DDS participant for the whole test (a second participant created later in the same
@@ -139,7 +139,7 @@ TEST(Service, RestartAfterSigkillRestoresTheBiasAndResumesQuickly) {
     player.signal(SIGTERM);
     player.wait_exit(10s);
   }
-  const LoadedState saved = load_state(state.string(), {RadarConfig{1, "", sc.radar.site, 4.0, {}}});
+  const LoadedState saved = load_state(state.string(), {RadarConfig{1, "", sc.radars.at(0).site, 4.0, {}}});
   ASSERT_EQ(saved.entries.size(), 1u);
   const std::uint32_t saved_version = saved.entries.at(1).estimate.version;
   EXPECT_GE(saved_version, 1u);
@@ -154,13 +154,13 @@ TEST(Service, RestartAfterSigkillRestoresTheBiasAndResumesQuickly) {
   bool resumed = false;
   double resume_s = 0;
   while (std::chrono::steady_clock::now() - t0 < 8s && !resumed) {
-    probe.publish(sim.plots[i++ % sim.plots.size()].plot);
+    probe.publish(sim.radars.at(0).plots[i++ % sim.radars.at(0).plots.size()].plot);
     std::this_thread::sleep_for(5ms);
     resumed = !probe.tracks().empty();
     resume_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   ASSERT_TRUE(resumed) << "no FilteredTrack after the restart";
-  EXPECT_LT(resume_s, sc.radar.scan_period_s) << "publication resumed after " << resume_s << " s";
+  EXPECT_LT(resume_s, sc.radars.at(0).scan_period_s) << "publication resumed after " << resume_s << " s";
   std::cout << "publication resumed " << resume_s << " s after the restart\n";
   // the restored bias is the one saved, and it is applied and re-published
   EXPECT_EQ(probe.tracks().front().bias_version, saved_version);
@@ -191,7 +191,7 @@ TEST(Service, ARadarWithoutAdsbKeepsItsBiasAndSaysSo) {
   b2.estimate.bias.model = BiasModel::kPolar;
   b2.estimate.bias.polar = {45.0, 1.0, 0.16, 0.21, 0.0};
   save_state(state.string(), {{2, b2}});
-  const std::string cfg = run.config(radar_json(1, sc.radar.site.lat_deg, sc.radar.site.lon_deg, sc.radar.site.height_m, 4.0) +
+  const std::string cfg = run.config(radar_json(1, sc.radars.at(0).site.lat_deg, sc.radars.at(0).site.lon_deg, sc.radars.at(0).site.height_m, 4.0) +
                                          ", " + radar_json(2, site2.lat_deg, site2.lon_deg, site2.height_m, 6.0),
                                      ", \"state_dir\": \"" + state.string() + "\"");
   Process daemon({kBin + "/daemon/radregd", "--config", cfg}, run.log("radregd"));

@@ -116,17 +116,17 @@ EvalReport run_eval_report(const Scenario& scenario, const SimOutput& sim,
     r.associator = *options.associator;
   } else {
     r.associator = AssociatorConfig{};
-    r.associator.gate.scan_period_s = scenario.radar.scan_period_s;
+    r.associator.gate.scan_period_s = scenario.radars.at(0).scan_period_s;
   }
   r.score_config = options.score ? *options.score : score_config_for(r.associator);
 
   std::vector<RadarPlot> plots;
-  plots.reserve(sim.plots.size());
-  for (const auto& p : sim.plots) plots.push_back(p.plot);
+  plots.reserve(sim.radars.at(0).plots.size());
+  for (const auto& p : sim.radars.at(0).plots) plots.push_back(p.plot);  // the first radar
   std::vector<AdsbReport> reports;
   reports.reserve(sim.adsb.size());
   for (const auto& a : sim.adsb) reports.push_back(a.report);
-  r.association = associate_recording(RadarFrame(scenario.radar.site), r.associator, plots, reports);
+  r.association = associate_recording(RadarFrame(scenario.radars.at(0).site), r.associator, plots, reports);
 
   AssociationTimeline timeline;
   timeline.apply(r.association.events);

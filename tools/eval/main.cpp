@@ -102,12 +102,17 @@ DaemonConfig config_for(const Scenario& sc, const std::string& config_path) {
   DaemonConfig cfg;
   if (!config_path.empty()) cfg = load_config(config_path);
   // the radar of the scenario: site and scan period are what a deployed radreg is configured with
+  // (the scenario's first radar; with radar.nominal_accuracy, what the operator's config states)
+  const ScenarioRadar& radar = sc.radars.at(0);
   RadarConfig rc;
   for (const auto& r : cfg.radars)
-    if (r.id == sc.radar.id) rc = r;
-  rc.id = sc.radar.id;
-  rc.site = sc.radar.site;
-  rc.scan_period_s = sc.radar.scan_period_s;
+    if (r.id == radar.id) rc = r;
+  rc.id = radar.id;
+  rc.site = radar.site;
+  rc.scan_period_s = radar.scan_period_s;
+  if (radar.nominal_accuracy)
+    rc.nominal = {radar.nominal_accuracy->range_sigma_m, radar.nominal_accuracy->azimuth_sigma_deg,
+                  radar.nominal_accuracy->elevation_sigma_deg};
   cfg.radars = {rc};
   return cfg;
 }
@@ -134,13 +139,14 @@ OfflineResult run_offline(const SimOutput& sim, const DaemonConfig& cfg, bool ve
   }
   std::size_t ip = 0, ia = 0;
   FilteredTrack ft;
-  while (ip < sim.plots.size()) {
-    if (ia < sim.adsb.size() && sim.adsb[ia].report.time <= sim.plots[ip].plot.time) {
+  const std::vector<SimPlot>& plots = sim.radars.at(0).plots;  // the scenario's first radar
+  while (ip < plots.size()) {
+    if (ia < sim.adsb.size() && sim.adsb[ia].report.time <= plots[ip].plot.time) {
       engine.on_adsb(sim.adsb[ia++].report);
       continue;
     }
     Reject r;
-    if (engine.on_plot(sim.plots[ip++].plot, ft, r)) out.tracks.push_back(ft);
+    if (engine.on_plot(plots[ip++].plot, ft, r)) out.tracks.push_back(ft);
     if (engine.new_plots() >= cfg.bias.min_new_pairs) {
       const auto t0 = std::chrono::steady_clock::now();
       const WorkerResult w = engine.recompute_bias();
@@ -149,7 +155,7 @@ OfflineResult run_offline(const SimOutput& sim, const DaemonConfig& cfg, bool ve
       out.max_tracks_in_window = std::max<std::size_t>(out.max_tracks_in_window, w.estimate.tracks_used);
       if (w.accepted) out.biases.push_back(engine.bias()->estimate);
       if (verbose)
-        std::cerr << "worker at t=" << std::fixed << sim.plots[ip - 1].plot.time << ": " << w.pairs << " pairs, "
+        std::cerr << "worker at t=" << std::fixed << plots[ip - 1].plot.time << ": " << w.pairs << " pairs, "
                   << (w.accepted ? "accepted v" + std::to_string(w.estimate.version) : "not accepted: " + w.reason) << "\n";
     }
   }
@@ -220,7 +226,10 @@ int main(int argc, char** argv) {
     const Scenario sc = load_scenario(scenario_path);
     const SimOutput sim = simulate_file(sc);
     const DaemonConfig base = config_for(sc, config_path);
-    const double settle = 3.0 * sc.radar.scan_period_s;
+    const double settle = 3.0 * sc.radars.at(0).scan_period_s;
+    // Radar 0 only, its bias at the start (constant in every scenario this evaluator was written for).
+    const std::vector<SimPlot>& sim_plots = sim.radars.at(0).plots;
+    const Bias true_bias = sim.radars.at(0).bias.at(sc.traffic.start_unix_s);
 
     std::vector<Method> methods;
     if (!tracks_path.empty()) {
@@ -260,7 +269,7 @@ int main(int argc, char** argv) {
         DaemonConfig cfg = base;
         cfg.bias.method = m.bias;
         cfg.filter.model = m.filter;
-        OfflineResult off = run_offline(sim, cfg, verbose, m.oracle ? &sim.true_bias : nullptr);
+        OfflineResult off = run_offline(sim, cfg, verbose, m.oracle ? &true_bias : nullptr);
         tracks = std::move(off.tracks);
         r.biases = std::move(off.biases);
         if (off.bias_runs > 0 && off.max_tracks_in_window > 0 && m.bias != BiasMethod::kNone && m.bias != BiasMethod::kFixed)
@@ -291,18 +300,20 @@ int main(int argc, char** argv) {
     auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
 
     Vec3 centroid = Vec3::Zero();
-    for (const auto& p : sim.plots) centroid += p.true_enu;
-    if (!sim.plots.empty()) centroid /= static_cast<double>(sim.plots.size());
+    std::size_t n_centroid = 0;
+    for (const auto& p : sim_plots)
+      if (!p.false_alarm) centroid += p.true_enu, ++n_centroid;
+    if (n_centroid > 0) centroid /= static_cast<double>(n_centroid);
 
     if (json) {
       nlohmann::json j;
       j["scenario"] = sc.name;
       j["truth"] = "noiseless trajectory at the state time (scores are against the truth, not ADS-B)";
       j["flights"] = sim.flights.size();
-      j["plots"] = sim.plots.size();
+      j["plots"] = sim_plots.size();
       j["adsb_reports"] = sim.adsb.size();
       j["settle_s"] = settle;
-      j["bias_true"] = bias_json(sim.true_bias);
+      j["bias_true"] = bias_json(true_bias);
       for (const auto& r : results) {
         const bool raw = r.method.name == "raw";
         nlohmann::json m;
@@ -317,11 +328,11 @@ int main(int argc, char** argv) {
           m["bias_estimated"] = bias_json(r.biases.back().bias);
           m["bias_method"] = r.biases.back().method;
           nlohmann::json params = nlohmann::json::array();
-          for (const auto& p : bias_rows(sim.true_bias, r.biases.back()))
+          for (const auto& p : bias_rows(true_bias, r.biases.back()))
             params.push_back({{"name", p.name}, {"unit", p.unit}, {"true", p.truth}, {"estimate", p.estimate},
                               {"sigma", p.sigma}, {"sqrt_crlb", p.sqrt_crlb}, {"held", p.held}});
           m["bias_parameters"] = params;
-          const Vec3 err = effect_at(sim.true_bias, centroid) - effect_at(r.biases.back().bias, centroid);
+          const Vec3 err = effect_at(true_bias, centroid) - effect_at(r.biases.back().bias, centroid);
           m["bias_effect_error_at_centroid_m"] = err.norm();
         }
         const std::size_t k = static_cast<std::size_t>(&r - results.data());
@@ -344,7 +355,7 @@ int main(int argc, char** argv) {
       return 0;
     }
 
-    std::cout << "scenario " << sc.name << ": " << sim.flights.size() << " flights, " << sim.plots.size() << " plots, "
+    std::cout << "scenario " << sc.name << ": " << sim.flights.size() << " flights, " << sim_plots.size() << " plots, "
               << sim.adsb.size() << " ADS-B reports\n"
               << "mean absolute errors against the TRUTH (noiseless trajectory at each state's time), radar polar frame;\n"
               << "filtered states counted after " << settle << " s of each track; time = bias computation per 100 tracks\n\n";
@@ -392,14 +403,14 @@ int main(int argc, char** argv) {
     }
     std::cout << "\nmethods:\n";
     for (const auto& r : results) std::cout << "  " << std::left << std::setw(12) << r.method.name << r.method.description << "\n";
-    std::cout << "\nbias (true)       " << bias_text(sim.true_bias) << "\n";
+    std::cout << "\nbias (true)       " << bias_text(true_bias) << "\n";
     if (main_result && !main_result->biases.empty()) {
       const BiasEstimate& e = main_result->biases.back();
       std::cout << "bias (" << main_result->method.name << ")  " << bias_text(e.bias) << "   [" << e.method << ", "
                 << main_result->biases.size() << " versions]\n\n";
       std::cout << std::left << std::setw(20) << "parameter" << std::right << std::setw(12) << "true" << std::setw(12)
                 << "estimate" << std::setw(11) << "sigma" << std::setw(11) << "sqrt CRLB" << std::setw(13) << "|err|/sCRLB" << "\n";
-      for (const auto& p : bias_rows(sim.true_bias, e)) {
+      for (const auto& p : bias_rows(true_bias, e)) {
         std::ostringstream os;
         const int prec = p.unit == "m" ? 2 : p.unit == "" ? 6 : 4;
         os << std::fixed << std::left << std::setw(20) << (p.name + (p.unit.empty() ? "" : " " + p.unit)) << std::right
@@ -408,7 +419,7 @@ int main(int argc, char** argv) {
            << (p.sqrt_crlb > 0 ? std::abs(p.estimate - p.truth) / p.sqrt_crlb : 0.0) << (p.held ? "  held at prior" : "");
         std::cout << os.str() << "\n";
       }
-      const Vec3 err = effect_at(sim.true_bias, centroid) - effect_at(e.bias, centroid);
+      const Vec3 err = effect_at(true_bias, centroid) - effect_at(e.bias, centroid);
       std::cout << std::fixed << std::setprecision(1) << "bias effect error at the traffic centroid: " << err.norm() << " m\n";
     }
     if (tracks_path.empty()) {

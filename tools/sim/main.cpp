@@ -41,22 +41,26 @@ void usage() {
                "  --wait-readers N  wait until N readers match each topic before playing (default 1)\n"
                "  --out FILE        write the samples as JSON lines instead of publishing\n"
                "  --asterix ADDR:PORT  send ASTERIX over UDP instead of DDS: plots as CAT048, ADS-B as\n"
-               "                    CAT021 (I010 from --sac N --sic N, default 0/1); paced like DDS\n";
+               "                    CAT021 (I010 from --sac N --sic N, default 0/1; the scenario's k-th radar\n"
+               "                    has SIC N + k); paced like DDS\n"
+               "  Every radar's plots are played merged in time order with the shared ADS-B.\n";
 }
 
 // --- ASTERIX output (--asterix) ---------------------------------------------------------------
 
-/// CAT048 target report of a simulated plot: I010, I140, I020 (single PSR), I040, I161, I070 and
-/// I090 when the plot has them, and I110 = the height of the measured position (range, azimuth,
-/// elevation through the site's WGS-84 frame), so that the measured elevation survives the trip:
-/// the height is written as above MSL with a geoid undulation of 0 (MSL = ellipsoid), which is
-/// what a bridge configured with geoid_undulation_m = 0 assumes.
+/// CAT048 target report of a simulated plot: I010, I140, I020 (TYP: single Mode S roll-call when
+/// the plot has an address, single SSR when it has Mode C, else single PSR), I040, and when the
+/// plot has them I161 (track number), I070, I090 (Mode C), I220 (Mode S address); and, when the
+/// elevation is measured, I110 = the height of the measured position (range, azimuth, elevation
+/// through the site's WGS-84 frame), so that the measured elevation survives the trip: the height
+/// is written as above MSL with a geoid undulation of 0 (MSL = ellipsoid), which is what a bridge
+/// configured with geoid_undulation_m = 0 assumes. A 2-D radar's plot has no I110.
 ax::cat048::Record to_cat048(const RadarPlot& p, const RadarFrame& frame, ax::DataSourceId src) {
   ax::cat048::Record r;
   r.data_source = src;
   r.time_of_day_s = p.time - ax::utc_midnight(p.time);
   ax::cat048::TargetReportDescriptor d;
-  d.typ = 1;
+  d.typ = p.has_address ? 5 : p.has_mode_c ? 2 : 1;
   r.descriptor = d;
   r.polar = ax::cat048::PolarPosition{p.polar.range_m / ax::kMetresPerNm, p.polar.azimuth_deg};
   if (p.has_track_number) r.track_number = static_cast<std::uint16_t>(p.track_number & 0xFFF);
@@ -66,7 +70,9 @@ ax::cat048::Record to_cat048(const RadarPlot& p, const RadarFrame& frame, ax::Da
     fl.fl = p.mode_c_height_m / (ax::kFeetPerFlightLevel * ax::kMetresPerFoot);
     r.flight_level = fl;
   }
-  r.height_3d_ft = frame.polar_to_geodetic(p.polar).height_m / ax::kMetresPerFoot;
+  if (p.has_address) r.aircraft_address = p.address & 0xFFFFFFu;
+  if (p.elevation_source == ElevationSource::kMeasured)
+    r.height_3d_ft = frame.polar_to_geodetic(p.polar).height_m / ax::kMetresPerFoot;
   return r;
 }
 
@@ -157,16 +163,25 @@ int main(int argc, char** argv) {
   try {
     const Scenario sc = load_scenario(scenario_path);
     const SimOutput sim = simulate_file(sc);
-    std::cerr << "radreg-sim: " << sc.name << ": " << sim.flights.size() << " flights, " << sim.plots.size()
-              << " plots, " << sim.adsb.size() << " ADS-B reports\n";
+    std::size_t n_plots = 0;
+    for (const auto& r : sim.radars) n_plots += r.plots.size();
+    std::cerr << "radreg-sim: " << sc.name << ": " << sim.flights.size() << " flights, " << n_plots << " plots";
+    if (sim.radars.size() > 1) std::cerr << " from " << sim.radars.size() << " radars";
+    std::cerr << ", " << sim.adsb.size() << " ADS-B reports\n";
+    if (!asterix_dest.empty() && sic + static_cast<int>(sim.radars.size()) - 1 > 255)
+      throw std::runtime_error("--sic: the scenario's radars need SIC " + std::to_string(sic) + " to " +
+                               std::to_string(sic + static_cast<int>(sim.radars.size()) - 1) + ", beyond 255");
 
-    // One merged stream in time order.
-    struct Ev { double t; bool plot; std::size_t i; };
+    // One merged stream in time order: every radar's plots (in the scenario's order) and ADS-B.
+    struct Ev { double t; bool plot; std::size_t radar; std::size_t i; };
     std::vector<Ev> evs;
-    evs.reserve(sim.plots.size() + sim.adsb.size());
-    for (std::size_t i = 0; i < sim.plots.size(); ++i) evs.push_back({sim.plots[i].plot.time, true, i});
-    for (std::size_t i = 0; i < sim.adsb.size(); ++i) evs.push_back({sim.adsb[i].report.time, false, i});
+    evs.reserve(n_plots + sim.adsb.size());
+    for (std::size_t k = 0; k < sim.radars.size(); ++k)
+      for (std::size_t i = 0; i < sim.radars[k].plots.size(); ++i)
+        evs.push_back({sim.radars[k].plots[i].plot.time, true, k, i});
+    for (std::size_t i = 0; i < sim.adsb.size(); ++i) evs.push_back({sim.adsb[i].report.time, false, 0, i});
     std::stable_sort(evs.begin(), evs.end(), [](const Ev& a, const Ev& b) { return a.t < b.t; });
+    auto plot_of = [&](const Ev& e) -> const RadarPlot& { return sim.radars[e.radar].plots[e.i].plot; };
 
     if (!out_path.empty()) {
       std::ofstream out(out_path);
@@ -174,10 +189,14 @@ int main(int argc, char** argv) {
       out << std::setprecision(17);
       for (const Ev& e : evs) {
         if (e.plot) {
-          const auto& p = sim.plots[e.i].plot;
-          out << "{\"type\":\"plot\",\"sensor\":" << p.sensor << ",\"track\":" << p.track_number << ",\"t\":" << p.time
-              << ",\"range_m\":" << p.polar.range_m << ",\"azimuth_deg\":" << p.polar.azimuth_deg
-              << ",\"elevation_deg\":" << p.polar.elevation_deg << "}\n";
+          const auto& p = plot_of(e);
+          out << "{\"type\":\"plot\",\"sensor\":" << p.sensor;
+          if (p.has_track_number) out << ",\"track\":" << p.track_number;
+          out << ",\"t\":" << p.time << ",\"range_m\":" << p.polar.range_m << ",\"azimuth_deg\":" << p.polar.azimuth_deg;
+          if (p.elevation_source == ElevationSource::kMeasured) out << ",\"elevation_deg\":" << p.polar.elevation_deg;
+          if (p.has_address) out << ",\"address\":" << p.address;
+          if (p.has_mode_c) out << ",\"mode_c_height_m\":" << p.mode_c_height_m;
+          out << "}\n";
         } else {
           const auto& a = sim.adsb[e.i].report;
           out << "{\"type\":\"adsb\",\"icao24\":" << a.icao24 << ",\"t\":" << a.time << ",\"lat_deg\":"
@@ -196,8 +215,13 @@ int main(int argc, char** argv) {
       if (!parse_host_port(asterix_dest, dest)) throw std::runtime_error("--asterix: expected ADDR:PORT, got " + asterix_dest);
       const int fd = socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
       if (fd < 0) throw std::runtime_error(std::string("socket: ") + std::strerror(errno));
-      const RadarFrame frame(sc.radar.site);
-      const ax::DataSourceId src{static_cast<std::uint8_t>(sac), static_cast<std::uint8_t>(sic)};
+      std::vector<RadarFrame> frames;
+      std::vector<ax::DataSourceId> srcs;
+      for (std::size_t k = 0; k < sim.radars.size(); ++k) {
+        frames.emplace_back(sim.radars[k].radar.site);
+        srcs.push_back({static_cast<std::uint8_t>(sac), static_cast<std::uint8_t>(sic + static_cast<int>(k))});
+      }
+      const ax::DataSourceId src{static_cast<std::uint8_t>(sac), static_cast<std::uint8_t>(sic)};  // CAT021
       // due times, as in the DDS loop: real time / speed, at most max_rate samples per second
       using Clock = std::chrono::steady_clock;
       const auto wall0 = Clock::now();
@@ -224,7 +248,7 @@ int main(int argc, char** argv) {
           one.clear();
           std::optional<ax::EncodeError> err;
           if (evs[i].plot) {
-            r48.push_back(to_cat048(sim.plots[evs[i].i].plot, frame, src));
+            r48.push_back(to_cat048(plot_of(evs[i]), frames[evs[i].radar], srcs[evs[i].radar]));
             err = ax::encode_record(r48.back(), one);
             if (err) r48.pop_back();
           } else {
@@ -299,7 +323,7 @@ int main(int argc, char** argv) {
       next_slot = due + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(min_gap));
       bool ok;
       if (e.plot) {
-        msg::RadarPlot m = radreg::dds::to_msg(sim.plots[e.i].plot);
+        msg::RadarPlot m = radreg::dds::to_msg(plot_of(e));
         ok = w_plot->write(&m);
       } else {
         msg::AdsbReport m = radreg::dds::to_msg(sim.adsb[e.i].report);

@@ -13,9 +13,9 @@ namespace {
 DaemonConfig config_for(const Scenario& sc) {
   DaemonConfig c;
   RadarConfig r;
-  r.id = sc.radar.id;
-  r.site = sc.radar.site;
-  r.scan_period_s = sc.radar.scan_period_s;
+  r.id = sc.radars.at(0).id;
+  r.site = sc.radars.at(0).site;
+  r.scan_period_s = sc.radars.at(0).scan_period_s;
   c.radars = {r};
   return c;
 }
@@ -49,7 +49,7 @@ TEST(Engine, EstimatesTheRigidBiasAndImprovesTracks) {
   std::vector<FilteredTrack> out;
   FilteredTrack ft;
   int accepted = 0;
-  for (const auto& sp : sim.plots) {
+  for (const auto& sp : sim.radars.at(0).plots) {
     while (ia < sim.adsb.size() && sim.adsb[ia].report.time <= sp.plot.time) e.on_adsb(sim.adsb[ia++].report);
     Reject r;
     ASSERT_TRUE(e.on_plot(sp.plot, ft, r));
@@ -60,15 +60,17 @@ TEST(Engine, EstimatesTheRigidBiasAndImprovesTracks) {
   const auto b = e.bias();
   EXPECT_GT(b->estimate.version, 0u);
   ASSERT_EQ(b->estimate.bias.model, BiasModel::kRigid);
-  EXPECT_LT((b->estimate.bias.rigid.translation_m - sim.true_bias.rigid.translation_m).norm(), 30.0);
-  const Eigen::AngleAxisd d(b->estimate.bias.rigid.rotation.transpose() * sim.true_bias.rigid.rotation);
+  const Bias truth = sim.radars.at(0).bias.base();
+  EXPECT_LT((b->estimate.bias.rigid.translation_m - truth.rigid.translation_m).norm(), 30.0);
+  const Eigen::AngleAxisd d(b->estimate.bias.rigid.rotation.transpose() * truth.rigid.rotation);
   EXPECT_LT(d.angle() * 180 / M_PI, 0.03);
   EXPECT_LT(b->estimate.residual_after_m, 0.5 * b->estimate.residual_before_m);
   // association: the tracks still live at the end are associated, each with its own flight
   EXPECT_GE(b->associations.size(), 15u);
   for (const auto& [tn, icao] : b->associations) {
     bool right = false;
-    for (const auto& f : sim.flights) right |= f.track_number == tn && f.icao24 == icao;
+    for (const auto& sp : sim.radars.at(0).plots)
+      right |= sp.plot.track_number == tn && sim.flights[sp.flight].icao24 == icao;
     EXPECT_TRUE(right) << "track " << tn;
   }
   const TrackScore s = score_tracks(sim, out, 12.0);

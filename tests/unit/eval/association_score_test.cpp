@@ -29,19 +29,20 @@ Case make_case() {
   for (std::size_t f = 0; f < 5; ++f) {
     SimFlight fl;
     fl.icao24 = icao[f];
-    fl.track_number = static_cast<TrackNumber>(100 + f);
     fl.cooperative = f != 2;
     c.sim.flights.push_back(fl);
   }
+  c.sim.radars.resize(1);
+  std::vector<SimPlot>& plots = c.sim.radars[0].plots;
   for (std::size_t f = 0; f < 5; ++f) {
     for (int k = 0; k < nplots[f]; ++k) {
       SimPlot p;
       p.true_enu = Vec3::Zero();
       p.flight = f;
       p.plot.has_track_number = true;
-      p.plot.track_number = c.sim.flights[f].track_number;
+      p.plot.track_number = static_cast<TrackNumber>(100 + f);
       p.plot.time = 4.0 * k;
-      c.sim.plots.push_back(p);
+      plots.push_back(p);
     }
     if (!c.sim.flights[f].cooperative) continue;
     const double last = f == 0 ? 28.0 : 4.0 * (nplots[f] - 1);
@@ -53,10 +54,10 @@ Case make_case() {
       c.sim.adsb.push_back(a);
     }
   }
-  c.decisions.resize(c.sim.plots.size());
+  c.decisions.resize(plots.size());
   auto decide = [&](std::size_t f, int k, Icao24 a) {
-    for (std::size_t i = 0; i < c.sim.plots.size(); ++i)
-      if (c.sim.plots[i].flight == f && c.sim.plots[i].plot.time == 4.0 * k) c.decisions[i] = a;
+    for (std::size_t i = 0; i < plots.size(); ++i)
+      if (plots[i].flight == f && plots[i].plot.time == 4.0 * k) c.decisions[i] = a;
   };
   for (int k = 4; k < 10; ++k) decide(0, k, kA);   // A: right from the 5th plot on
   for (int k = 0; k < 2; ++k) decide(1, k, kB);    // B: right, then wrong (A), then right
@@ -130,7 +131,7 @@ TEST(AssociationScore, PrecisionAndRecallArithmetic) {
 
 TEST(AssociationScore, NothingAssociatedAndBadInput) {
   Case c = make_case();
-  std::vector<std::optional<Icao24>> none(c.sim.plots.size());
+  std::vector<std::optional<Icao24>> none(c.sim.radars[0].plots.size());
   const AssociationScore s = score_association(c.sim, none);
   EXPECT_EQ(s.associated_plots, 0u);
   EXPECT_DOUBLE_EQ(s.plot_precision, 1.0);  // nothing claimed, nothing wrong

@@ -30,12 +30,12 @@ ScenarioRun run_scenario(const std::string& name) {
   r.scenario = load_scenario(std::string(RADREG_TEST_DATA) + "/scenarios/" + name + ".json");
   r.sim = simulate_file(r.scenario);
   AssociatorConfig cfg;  // radregd's defaults for a radar
-  cfg.gate.scan_period_s = r.scenario.radar.scan_period_s;
+  cfg.gate.scan_period_s = r.scenario.radars.at(0).scan_period_s;
   std::vector<RadarPlot> plots;
-  for (const auto& p : r.sim.plots) plots.push_back(p.plot);
+  for (const auto& p : r.sim.radars.at(0).plots) plots.push_back(p.plot);
   std::vector<AdsbReport> reports;
   for (const auto& a : r.sim.adsb) reports.push_back(a.report);
-  r.association = associate_recording(RadarFrame(r.scenario.radar.site), cfg, plots, reports);
+  r.association = associate_recording(RadarFrame(r.scenario.radars.at(0).site), cfg, plots, reports);
   AssociationTimeline tl;
   tl.apply(r.association.events);
   AssociationScoreConfig sc;
@@ -109,7 +109,7 @@ TEST(ScenarioErrorModel, PrimaryPolarReportRecoversThePolarErrorModel) {
   EXPECT_EQ(rep.score.correct_plots, base.score.correct_plots);
   EXPECT_EQ(rep.association.pairs.size(), base.association.pairs.size());
 
-  const PolarError& pe = *base.scenario.polar;
+  const PolarError& pe = *base.scenario.radars.at(0).polar;
   const ErrorModelReport& e = rep.error_model;
   ASSERT_GT(e.pairs, 5000u);
   EXPECT_EQ(e.azimuth.gmm.k, 1);
@@ -135,7 +135,7 @@ TEST(ScenarioErrorModel, PrimaryPolarReportRecoversThePolarErrorModel) {
   EXPECT_DOUBLE_EQ(a.at("per_plot").at("recall").get<double>(), rep.score.plot_recall);
   EXPECT_EQ(a.at("tracks_associated").get<std::size_t>(), rep.score.tracks_associated);
   EXPECT_EQ(a.at("non_cooperative_tracks_associated").get<std::size_t>(), 0u);
-  EXPECT_EQ(a.at("config").at("scan_period_s").get<double>(), base.scenario.radar.scan_period_s);
+  EXPECT_EQ(a.at("config").at("scan_period_s").get<double>(), base.scenario.radars.at(0).scan_period_s);
   const auto& m = j.at("error_model");
   EXPECT_EQ(m.at("pairs").get<std::size_t>(), e.pairs);
   for (const char* axis : {"range", "azimuth", "elevation"}) {

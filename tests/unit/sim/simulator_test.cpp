@@ -31,13 +31,14 @@ TEST(Scenario, LoadsTheBundledScenarios) {
   const Scenario s = load_scenario(scenario_path("paper-s2"));
   EXPECT_EQ(s.name, "paper-s2");
   EXPECT_EQ(s.seed, 2u);
-  EXPECT_DOUBLE_EQ(s.radar.scan_period_s, 4.0);
-  ASSERT_TRUE(s.cartesian.has_value());
-  EXPECT_FALSE(s.polar.has_value());
-  EXPECT_DOUBLE_EQ(s.cartesian->noise_sigma_m[1], 100.0);
+  ASSERT_EQ(s.radars.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.radars[0].scan_period_s, 4.0);
+  ASSERT_TRUE(s.radars[0].cartesian.has_value());
+  EXPECT_FALSE(s.radars[0].polar.has_value());
+  EXPECT_DOUBLE_EQ(s.radars[0].cartesian->noise_sigma_m[1], 100.0);
   const Scenario p = load_scenario(scenario_path("primary-polar"));
-  ASSERT_TRUE(p.polar.has_value());
-  EXPECT_DOUBLE_EQ(p.polar->range_gain, 1.0003);
+  ASSERT_TRUE(p.radars[0].polar.has_value());
+  EXPECT_DOUBLE_EQ(p.radars[0].polar->range_gain, 1.0003);
   EXPECT_DOUBLE_EQ(p.traffic.non_cooperative_share, 0.15);
 }
 
@@ -88,10 +89,12 @@ TEST(Simulator, SameSeedGivesIdenticalSamples) {
   const Scenario sc = load_scenario(scenario_path("paper-s2"));
   const SimOutput a = simulate_file(sc);
   const SimOutput& b = s2();
-  ASSERT_EQ(a.plots.size(), b.plots.size());
+  const auto& ap = a.radars[0].plots;
+  const auto& bp = b.radars[0].plots;
+  ASSERT_EQ(ap.size(), bp.size());
   ASSERT_EQ(a.adsb.size(), b.adsb.size());
-  for (std::size_t i = 0; i < a.plots.size(); ++i) {
-    const auto &p = a.plots[i].plot, &q = b.plots[i].plot;
+  for (std::size_t i = 0; i < ap.size(); ++i) {
+    const auto &p = ap[i].plot, &q = bp[i].plot;
     ASSERT_EQ(std::memcmp(&p.polar, &q.polar, sizeof p.polar), 0) << i;
     ASSERT_EQ(p.time, q.time);
     ASSERT_EQ(p.track_number, q.track_number);
@@ -104,22 +107,28 @@ TEST(Simulator, SameSeedGivesIdenticalSamples) {
   Scenario other = sc;
   other.seed = 99;
   const SimOutput c = simulate_file(other);
-  ASSERT_FALSE(c.plots.empty());
-  EXPECT_NE(c.plots[0].plot.polar.range_m, a.plots[0].plot.polar.range_m);
+  ASSERT_FALSE(c.radars[0].plots.empty());
+  EXPECT_NE(c.radars[0].plots[0].plot.polar.range_m, ap[0].plot.polar.range_m);
 }
 
 TEST(Simulator, PaperS2HasTheScenarioShape) {
   const SimOutput& o = s2();
   EXPECT_EQ(o.flights.size(), 90u);
-  std::set<TrackNumber> tns;
-  for (const auto& f : o.flights) {
-    EXPECT_TRUE(f.cooperative);
-    tns.insert(f.track_number);
+  for (const auto& f : o.flights) EXPECT_TRUE(f.cooperative);
+  // one track number per flight, and one flight per track number
+  std::map<std::size_t, std::set<TrackNumber>> numbers_of_flight;
+  std::map<TrackNumber, std::set<std::size_t>> flights_of_number;
+  for (const auto& p : o.radars[0].plots) {
+    ASSERT_TRUE(p.plot.has_track_number);
+    numbers_of_flight[p.flight].insert(p.plot.track_number);
+    flights_of_number[p.plot.track_number].insert(p.flight);
   }
-  EXPECT_EQ(tns.size(), 90u);
+  EXPECT_EQ(numbers_of_flight.size(), 90u);
+  EXPECT_EQ(flights_of_number.size(), 90u);
+  for (const auto& [f, n] : numbers_of_flight) EXPECT_EQ(n.size(), 1u);
   // plots of each track are one scan apart (detection probability 1), at the beam time
   std::map<TrackNumber, std::vector<const SimPlot*>> by_track;
-  for (const auto& p : o.plots) by_track[p.plot.track_number].push_back(&p);
+  for (const auto& p : o.radars[0].plots) by_track[p.plot.track_number].push_back(&p);
   int gaps_ok = 0, gaps = 0;
   for (const auto& [tn, v] : by_track)
     for (std::size_t i = 1; i < v.size(); ++i) {
@@ -133,24 +142,26 @@ TEST(Simulator, PaperS2HasTheScenarioShape) {
   // one plot per scan while in coverage, and ADS-B every second over each flight's span
   double coverage = 0;
   for (const auto& f : o.flights) coverage += f.time_in_coverage_s;
-  EXPECT_NEAR(static_cast<double>(o.plots.size()), coverage / 4.0, 0.03 * coverage / 4.0);
+  EXPECT_NEAR(static_cast<double>(o.radars[0].plots.size()), coverage / 4.0, 0.03 * coverage / 4.0);
   EXPECT_GE(static_cast<double>(o.adsb.size()), coverage * 0.98);
 }
 
 TEST(Simulator, CartesianErrorStatisticsMatchTheScenario) {
   const SimOutput& o = s2();
-  ASSERT_EQ(o.true_bias.model, BiasModel::kRigid);
-  const Mat3 R = o.true_bias.rigid.rotation;
+  const Bias bias = o.radars[0].bias.at(1533117600.0);
+  ASSERT_EQ(bias.model, BiasModel::kRigid);
+  ASSERT_TRUE(o.radars[0].bias.constant());
+  const Mat3 R = bias.rigid.rotation;
   const double angle = Eigen::AngleAxisd(R).angle() * 180.0 / M_PI;
   EXPECT_GE(angle, 0.2 - 1e-9);
   EXPECT_LE(angle, 0.3 + 1e-9);
   Vec3 sum = Vec3::Zero(), sq = Vec3::Zero();
-  for (const auto& p : o.plots) {
-    const Vec3 e = polar_to_enu(p.plot.polar) - (R * p.true_enu + o.true_bias.rigid.translation_m);
+  for (const auto& p : o.radars[0].plots) {
+    const Vec3 e = polar_to_enu(p.plot.polar) - (R * p.true_enu + bias.rigid.translation_m);
     sum += e;
     sq += e.cwiseProduct(e);
   }
-  const double n = static_cast<double>(o.plots.size());
+  const double n = static_cast<double>(o.radars[0].plots.size());
   const Vec3 mean = sum / n, sd = (sq / n - mean.cwiseProduct(mean)).cwiseSqrt();
   EXPECT_NEAR(mean.x(), 0.0, 2.0);
   EXPECT_NEAR(sd.x(), 50.0, 1.0);
@@ -172,17 +183,18 @@ TEST(Simulator, PolarErrorAndNonCooperativeShare) {
     }
   }
   EXPECT_EQ(noncoop, 15);  // round(0.15 × 99)
-  ASSERT_EQ(o.true_bias.model, BiasModel::kPolar);
+  const Bias bias = o.radars[0].bias.base();
+  ASSERT_EQ(bias.model, BiasModel::kPolar);
   double sr = 0, sa = 0, se = 0, sa2 = 0;
-  for (const auto& p : o.plots) {
-    const Corrected c = correct(o.true_bias, p.plot.time, p.plot.polar);
+  for (const auto& p : o.radars[0].plots) {
+    const Corrected c = correct(bias, p.plot.time, p.plot.polar);
     sr += c.polar.range_m - p.true_polar.range_m;
     const double da = wrap_180(c.polar.azimuth_deg - p.true_polar.azimuth_deg);
     sa += da;
     sa2 += da * da;
     se += c.polar.elevation_deg - p.true_polar.elevation_deg;
   }
-  const double n = static_cast<double>(o.plots.size());
+  const double n = static_cast<double>(o.radars[0].plots.size());
   EXPECT_NEAR(sr / n, 0.0, 1.0);
   EXPECT_NEAR(sa / n, 0.0, 0.003);
   EXPECT_NEAR(se / n, 0.0, 0.004);
