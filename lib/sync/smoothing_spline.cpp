@@ -35,10 +35,11 @@ CubicSpline3 least_squares_line(std::span<const double> t, std::span<const Vec3>
   CubicSpline3 s;
   s.t.assign(t.begin(), t.end());
   s.second.assign(n, Vec3::Zero());
-  // Centred design [1, t − t̄]: the normal equations are diagonal.
+  // Centred design [1, t − t̄]: the normal equations are diagonal. Times relative to the first
+  // (radreg Times are ~1.5e9 s: their mean would lose microseconds).
   const Eigen::Map<const Eigen::VectorXd> tv(t.data(), static_cast<Eigen::Index>(n));
-  const double tm = tv.mean();
-  const Eigen::VectorXd dt = tv.array() - tm;
+  const Eigen::VectorXd rel = tv.array() - t.front();
+  const Eigen::VectorXd dt = rel.array() - rel.mean();
   Eigen::MatrixXd Y(static_cast<Eigen::Index>(n), 3);
   for (std::size_t i = 0; i < n; ++i) Y.row(static_cast<Eigen::Index>(i)) = y[i].transpose();
   const Eigen::RowVector3d mean = Y.colwise().mean();
