@@ -3,7 +3,14 @@
 // radregd. DDS domains 160-169, loopback UDP ports 31000-31999.
 #include <gtest/gtest.h>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -493,5 +500,104 @@ TEST(AsterixEndToEnd, SimOverUdpThroughTheBridgeIntoRadregd) {
   EXPECT_LT(s.filtered.range_m, s.raw.range_m);
   EXPECT_LT(s.filtered_biased.elevation_deg, 0.5 * s.raw.elevation_deg);
   EXPECT_LT(s.filtered_biased.azimuth_deg, 0.5 * s.raw.azimuth_deg);
+  if (!HasFailure()) fs::remove_all(run.dir);
+}
+
+// ---------------------------------------------------------------------------------------------
+// radreg-sim's ASTERIX output of the field conditions (no DDS): several radars, each on its own
+// SIC; Mode S address in I220, Mode C in I090, no I110 height for a 2-D radar's plots.
+
+TEST(AsterixSim, PlotsCarryAddressModeCAndNoHeightWhenTwoD) {
+  TestRun run("asterix-sim-fields", 164);
+  // multi-radar cut to 2 minutes and 8 flights; its third radar made 2-D with Mode C
+  std::ifstream in(std::string(RADREG_TEST_DATA) + "/scenarios/multi-radar.json");
+  nlohmann::json j = nlohmann::json::parse(in);
+  j["traffic"]["source"] = std::string(RADREG_TEST_DATA) + "/scenarios/" + j["traffic"]["source"].get<std::string>();
+  j["traffic"]["duration_s"] = 120;
+  j["traffic"]["max_tracks"] = 8;
+  j["radars"][2]["elevation"] = "none";
+  j["radars"][2]["mode_c"] = true;
+  const std::string scenario = (run.dir / "scenario.json").string();
+  std::ofstream(scenario) << j.dump(1);
+  const Scenario sc = load_scenario(scenario);
+  const SimOutput sim = simulate_file(sc);
+  ASSERT_EQ(sim.radars.size(), 3u);
+  for (const auto& r : sim.radars) ASSERT_FALSE(r.plots.empty());
+
+  const int fd = socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  ASSERT_GE(fd, 0);
+  const int buf = 4 << 20;
+  setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &buf, sizeof buf);
+  timeval tv{0, 200000};
+  setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  sockaddr_in sa{};
+  sa.sin_family = AF_INET;
+  sa.sin_port = htons(31164);
+  sa.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(bind(fd, reinterpret_cast<sockaddr*>(&sa), sizeof sa), 0) << std::strerror(errno);
+  Process player({kBin + "/tools/radreg-sim", "--scenario", scenario, "--asap", "--max-rate", "5000", "--sic", "1",
+                  "--asterix", "127.0.0.1:31164"},
+                 run.log("sim"));
+  ASSERT_TRUE(player.started());
+  ax::DecodeResult decoded;
+  std::vector<std::uint8_t> dgram(65536);
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  int idle = 0;
+  while (std::chrono::steady_clock::now() < deadline && idle < 5) {
+    const ssize_t n = recv(fd, dgram.data(), dgram.size(), 0);
+    if (n > 0) {
+      ax::decode(std::span<const std::uint8_t>(dgram.data(), static_cast<std::size_t>(n)), decoded);
+      idle = 0;
+    } else if (!player.running()) {
+      ++idle;  // the player is done: a second without datagrams ends the capture
+    }
+  }
+  close(fd);
+  ASSERT_EQ(player.wait_exit(10s), 0) << read_text(run.log("sim"));
+  EXPECT_TRUE(decoded.ok());
+
+  std::map<int, std::vector<ax::cat048::Record>> by_sic;
+  std::size_t cat021 = 0;
+  for (const auto& d : decoded.records) {
+    if (const auto* r = std::get_if<ax::cat048::Record>(&d.value)) by_sic[r->data_source->sic].push_back(*r);
+    if (std::holds_alternative<ax::cat021::Record>(d.value)) ++cat021;
+  }
+  EXPECT_EQ(cat021, sim.adsb.size());
+  for (std::size_t k = 0; k < 3; ++k) {
+    SCOPED_TRACE("radar " + std::to_string(k));
+    const auto& plots = sim.radars[k].plots;
+    const auto& recs = by_sic[1 + static_cast<int>(k)];
+    ASSERT_EQ(recs.size(), plots.size());
+    std::size_t with_address = 0, with_mode_c = 0;
+    for (std::size_t i = 0; i < plots.size(); ++i) {
+      const RadarPlot& p = plots[i].plot;
+      const ax::cat048::Record& r = recs[i];
+      ASSERT_TRUE(r.polar);
+      EXPECT_NEAR(r.polar->rho_m(), p.polar.range_m, 1852.0 / 256);
+      EXPECT_EQ(r.aircraft_address.has_value(), p.has_address);
+      if (p.has_address) {
+        EXPECT_EQ(*r.aircraft_address, p.address);
+        ++with_address;
+      }
+      EXPECT_EQ(r.flight_level.has_value(), p.has_mode_c);
+      if (p.has_mode_c) {
+        EXPECT_NEAR(r.flight_level->pressure_altitude_m(), p.mode_c_height_m, 0.125 * 30.48 + 1e-9);
+        ++with_mode_c;
+      }
+      EXPECT_EQ(r.height_3d_ft.has_value(), p.elevation_source == ElevationSource::kMeasured);
+      ASSERT_TRUE(r.descriptor);
+      EXPECT_EQ(r.descriptor->typ, p.has_address ? 5 : p.has_mode_c ? 2 : 1);
+    }
+    if (k == 1) {
+      EXPECT_GT(with_address, 0u);  // Mode S radar
+      EXPECT_EQ(with_mode_c, plots.size());
+    }
+    if (k == 2) {
+      EXPECT_EQ(with_mode_c, plots.size());
+    }
+    if (k == 0) {
+      EXPECT_EQ(with_address + with_mode_c, 0u);
+    }
+  }
   if (!HasFailure()) fs::remove_all(run.dir);
 }
