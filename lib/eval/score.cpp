@@ -22,7 +22,8 @@ PolarMae Accumulator::mae() const {
 // rewrite of its own).
 PolarMae score_raw(const SimOutput& sim) {
   Accumulator acc;
-  for (const auto& p : sim.radars.at(0).plots) acc.add(p.plot.polar, p.true_polar);
+  for (const auto& p : sim.radars.at(0).plots)
+    if (!p.false_alarm) acc.add(p.plot.polar, p.true_polar);  // clutter has no target to miss
   return acc.mae();
 }
 
@@ -32,7 +33,7 @@ TrackScore score_tracks(const SimOutput& sim, const std::vector<FilteredTrack>& 
   Accumulator raw, raw_c, raw_n;
   const std::vector<SimPlot>& plots = sim.radars.at(0).plots;
   for (const auto& p : plots) {
-    if (p.plot.time < t_from) continue;
+    if (p.plot.time < t_from || p.false_alarm) continue;
     raw.add(p.plot.polar, p.true_polar);
     (sim.flights[p.flight].cooperative ? raw_c : raw_n).add(p.plot.polar, p.true_polar);
   }

@@ -43,7 +43,7 @@ struct TrackScore {
 TrackScore score_tracks(const SimOutput& sim, const std::vector<FilteredTrack>& tracks, double settle_s = 0.0,
                         Time t_from = 0.0);
 
-/// Raw plot error only (the first radar's plots).
+/// Raw plot error only (the first radar's plots; false alarms, which have no target, are left out).
 PolarMae score_raw(const SimOutput& sim);
 
 }  // namespace radreg
