@@ -52,6 +52,11 @@
 //     with the source's callsign, a fresh 24-bit address never seen in the slice, a truth path
 //     of their own, no radar plots, and ADS-B like any cooperative flight. More faulty flights
 //     than cooperative flights is a ScenarioError naming the fault.
+//   * Several radars: one truth (in the first radar's frame, converted to each radar's frame),
+//     one set of flights and of non-cooperative ones, one ADS-B picture; each radar its own track
+//     numbers, detections, noise, rotation and false alarms (streams by index, above).
+//   * radar.nominal_accuracy is carried in SimRadar::radar for the evaluator; the simulator does
+//     not use it.
 #pragma once
 
 #include <cstddef>
