@@ -17,6 +17,7 @@
 
 #include "tracking/filter.hpp"
 #include "tracking/measurement.hpp"
+#include "tracking/tracker.hpp"
 #include "types/enum_names.hpp"
 #include "types/samples.hpp"
 
@@ -27,6 +28,9 @@ struct RadarConfig {
   std::string name;
   Geodetic site;                      ///< required: WGS-84 antenna position
   double scan_period_s = 4.0;         ///< required
+  /// How plots find their tracks: the radar's numbers, radreg's own tracking, or own tracking
+  /// for plots without a number (tracking/tracker.hpp).
+  NumberingPolicy track_numbers = NumberingPolicy::kAuto;
   /// Nominal (specified) accuracy: the prior for the filter until the error model has data.
   MeasurementNoise nominal{60.0, 0.3, 0.3};
   bool operator==(const RadarConfig&) const = default;
@@ -169,6 +173,10 @@ void describe_config(V& v, DaemonConfig& c) {
       v.number(KeyInfo{"height_m", "m", R, "antenna height above the WGS-84 ellipsoid", true}, r.site.height_m, -500, 9000);
     });
     v.number(KeyInfo{"scan_period_s", "s", R, "antenna rotation period", true}, r.scan_period_s, 0.1, 60);
+    v.choice(KeyInfo{"track_numbers", "", R,
+                     "radar: plots carry the radar's track numbers (others are rejected); own: radreg tracks every plot itself; "
+                     "auto: the radar's number when a plot has one, radreg's own tracking otherwise"},
+             r.track_numbers, kNumberingPolicyNames);
     v.object("nominal_accuracy", false, [&] {
       v.number(KeyInfo{"range_sigma_m", "m", R, "specified range accuracy, 1 sigma (the prior)"}, r.nominal.range_sigma_m,
                0.1, 10000);

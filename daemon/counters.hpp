@@ -24,7 +24,16 @@ enum class Counter : std::uint16_t {
   kAdsbAccepted,
   kAdsbRejectedFirst,
   kAdsbRejectedLast = kAdsbRejectedFirst + static_cast<int>(Reject::kCount) - 2,
+  kPlotHeld,
   kTrackPublished,
+  kTrackRenumbered,
+  kTrackTentative,
+  kTrackConfirmed,
+  kTrackDeleted,
+  kTrackTentativeFailed,
+  kTrackDuplicate,
+  kTrackTentativeCapped,
+  kTrackAddressConflict,
   kBiasPublished,
   kBiasAttempts,
   kBiasRejectedByGuard,
@@ -74,7 +83,16 @@ constexpr CounterNameTable make_counter_names() {
     t.set(plot_rejected(r.value), "plot.rejected.", r.name);
     t.set(adsb_rejected(r.value), "adsb.rejected.", r.name);
   }
+  t.set(Counter::kPlotHeld, "plot.held");
   t.set(Counter::kTrackPublished, "track.published");
+  t.set(Counter::kTrackRenumbered, "track.renumbered");
+  t.set(Counter::kTrackTentative, "track.tentative_started");
+  t.set(Counter::kTrackConfirmed, "track.own_confirmed");
+  t.set(Counter::kTrackDeleted, "track.own_deleted");
+  t.set(Counter::kTrackTentativeFailed, "track.tentative_failed");
+  t.set(Counter::kTrackDuplicate, "track.duplicate_plots");
+  t.set(Counter::kTrackTentativeCapped, "track.tentative_capped");
+  t.set(Counter::kTrackAddressConflict, "track.address_conflicts");
   t.set(Counter::kBiasPublished, "bias.published");
   t.set(Counter::kBiasAttempts, "bias.attempts");
   t.set(Counter::kBiasRejectedByGuard, "bias.rejected_by_guard");

@@ -8,6 +8,7 @@
 
 #include "errormodel/robust.hpp"
 #include "geo/correction.hpp"
+#include "types/units.hpp"
 #include "registration/kalman_h.hpp"
 #include "registration/ml_registration.hpp"
 #include "registration/residuals.hpp"
@@ -18,6 +19,15 @@ namespace {
 AssociatorConfig associator_config(const RadarConfig& radar, const FilterConfig& f) {
   AssociatorConfig c;
   c.gate.scan_period_s = radar.scan_period_s;
+  c.track_timeout_s = f.track_timeout_s;
+  return c;
+}
+
+TrackerConfig tracker_config(const RadarConfig& radar, const FilterConfig& f) {
+  TrackerConfig c;
+  c.filter = f.settings();
+  c.scan_period_s = radar.scan_period_s;
+  c.numbering = radar.track_numbers;
   c.track_timeout_s = f.track_timeout_s;
   return c;
 }
@@ -70,7 +80,7 @@ RadarEngine::RadarEngine(const RadarConfig& radar, const FilterConfig& filter, c
       filter_cfg_(filter),
       bias_cfg_(bias),
       frame_(radar.site),
-      tracker_(TrackerConfig{filter.settings(), filter.track_timeout_s}),
+      tracker_(tracker_config(radar, filter)),
       associator_(frame_, associator_config(radar, filter)),
       prior_(prior_of(radar)) {
   reg_cfg_.min_pairs = bias_cfg_.min_pairs;
@@ -80,44 +90,73 @@ RadarEngine::RadarEngine(const RadarConfig& radar, const FilterConfig& filter, c
   bias_.store(std::move(none));
 }
 
-bool RadarEngine::on_plot(const RadarPlot& p, FilteredTrack& out, Reject& reject) {
+MeasurementNoise RadarEngine::noise_for(const RadarPlot& p, const MeasurementNoise& learnt) const {
+  MeasurementNoise n = learnt;
+  switch (p.elevation_source) {
+    case ElevationSource::kMeasured: break;
+    case ElevationSource::kFromModeC: {
+      // a height from Mode C: pressure vs geometric altitude (QNH, temperature) dominate, a few
+      // hundred metres; as an angle at this range
+      const double r = std::max(1000.0, p.polar.range_m);
+      n.elevation_sigma_deg = std::max(n.elevation_sigma_deg, units::rad2deg(kModeCHeightSigmaM / r));
+      break;
+    }
+    case ElevationSource::kNone: n.elevation_sigma_deg = kUnknownElevationSigmaDeg; break;
+  }
+  return n;
+}
+
+PlotOutcome RadarEngine::on_plot(const RadarPlot& p, FilteredTrack& out, Reject& reject) {
   const std::shared_ptr<const BiasSnapshot> snap = bias_.load(std::memory_order_acquire);
   const Corrected c = correct(snap->estimate.bias, p.time, p.polar);
+  if (p.time > latest_time_.load(std::memory_order_relaxed)) latest_time_.store(p.time, std::memory_order_relaxed);
 
-  const TrackUpdate u = tracker_.on_numbered(p.track_number, Measurement{c.time, c.polar, snap->noise});
-  if (!u.track) {
-    reject = Reject::kOutOfOrder;
-    return false;
+  const TrackUpdate u = tracker_.on_plot(p, Measurement{c.time, c.polar, noise_for(p, snap->noise)});
+  tracker_.drain_deleted([](TrackNumber) {});
+  track_count_.store(tracker_.confirmed_count(), std::memory_order_relaxed);
+  if ((++stats_tick_ & 63u) == 0) {  // the status reads a snapshot, refreshed every 64 plots
+    std::lock_guard lk(stats_mu_);
+    tracker_stats_ = tracker_.stats();
   }
-  const TrackFilter& f = u.track->filter;
+  reject = Reject::kNone;
+  if (u.outcome == TrackOutcome::kOutOfOrder) {
+    reject = Reject::kOutOfOrder;
+    return PlotOutcome::kRefused;
+  }
+  if (!u.publish()) return PlotOutcome::kHeld;
+  const Track& tr = *u.track;
+  const TrackFilter& f = tr.filter;
 
   out.sensor = radar_.id;
-  out.track_number = p.track_number;
+  out.track_number = tr.number;
+  out.number_owner = tr.owner;
   out.time = c.time;
   out.enu_m = f.position();
   out.vel_enu_mps = f.velocity();
   out.cov = f.covariance();
   out.position = frame_.enu_to_geodetic(out.enu_m);
   out.polar = enu_to_polar(out.enu_m);
-  const auto a = snap->associations.find(p.track_number);
+  out.has_address = tr.has_address;
+  out.address = tr.address;
+  const auto a = snap->associations.find(tr.number);
   out.associated = a != snap->associations.end();
   out.icao24 = out.associated ? a->second : 0;
   out.bias_version = snap->estimate.version;
 
-  if (p.time > latest_time_.load(std::memory_order_relaxed)) latest_time_.store(p.time, std::memory_order_relaxed);
-  tracker_.drain_deleted([](TrackNumber) {});
-  track_count_.store(tracker_.size(), std::memory_order_relaxed);
-
+  // the worker associates published tracks by their output number (stable through renumbering)
   bool kept;
   {
     std::lock_guard lk(inbox_mu_);
     kept = inbox_plots_.size() < bias_cfg_.max_window_plots;
-    if (kept) inbox_plots_.push_back(p);
+    if (kept) {
+      inbox_plots_.push_back(p);
+      inbox_plots_.back().has_track_number = true;
+      inbox_plots_.back().track_number = tr.number;
+    }
   }
   if (!kept) inbox_dropped_.fetch_add(1, std::memory_order_relaxed);
   new_plots_.fetch_add(1, std::memory_order_relaxed);
-  reject = Reject::kNone;
-  return true;
+  return PlotOutcome::kPublished;
 }
 
 void RadarEngine::on_adsb(const AdsbReport& a) {

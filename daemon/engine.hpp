@@ -52,6 +52,19 @@ struct WorkerResult {
   double current_residual_m = 0.0;
 };
 
+/// What became of a plot on the hot path.
+enum class PlotOutcome {
+  kPublished,  ///< it updated a confirmed track: `out` holds the track state to publish
+  kHeld,       ///< accepted but nothing to publish (a tentative own track, a duplicate, the tentative bound)
+  kRefused,    ///< not used (`reject` says why)
+};
+
+/// Elevation noise of a plot whose elevation was derived from Mode C: the height's uncertainty
+/// (pressure vs geometric altitude, Mode C quantisation), metres.
+inline constexpr double kModeCHeightSigmaM = 250.0;
+/// Elevation noise of a plot with no elevation (2-D radar, no height): practically unknown.
+inline constexpr double kUnknownElevationSigmaDeg = 3.0;
+
 class RadarEngine {
  public:
   RadarEngine(const RadarConfig& radar, const FilterConfig& filter, const BiasConfig& bias);
@@ -60,9 +73,14 @@ class RadarEngine {
   const RadarConfig& radar() const { return radar_; }
   const RadarFrame& frame() const { return frame_; }
 
-  /// Hot path: filters one validated plot. Returns false (and sets `reject`) when the plot is
-  /// not used (out of order for its track).
-  bool on_plot(const RadarPlot& p, FilteredTrack& out, Reject& reject);
+  /// Hot path: tracks and filters one validated plot (see PlotOutcome).
+  PlotOutcome on_plot(const RadarPlot& p, FilteredTrack& out, Reject& reject);
+  /// The tracker's counts (renumberings, tentative tracks, the tentative bound ...): read it from
+  /// the hot path's thread or while it is quiet (a snapshot for the status).
+  TrackerStats tracker_stats() const {
+    std::lock_guard lk(stats_mu_);
+    return tracker_stats_;
+  }
   /// Adds a validated ADS-B report to the sliding window.
   void on_adsb(const AdsbReport& a);
 
@@ -81,6 +99,7 @@ class RadarEngine {
   /// Installs a bias (e.g. restored from the state file).
   void install(std::shared_ptr<const BiasSnapshot> b) { bias_.store(std::move(b), std::memory_order_release); }
 
+  /// Confirmed (published) tracks.
   std::size_t track_count() const { return track_count_.load(std::memory_order_relaxed); }
   /// Association events so far: started, and ended by reason (AssociationEndReason order).
   std::uint64_t associations_started() const { return assoc_started_.load(std::memory_order_relaxed); }
@@ -102,8 +121,13 @@ class RadarEngine {
   BiasConfig bias_cfg_;
   RadarFrame frame_;
 
+  MeasurementNoise noise_for(const RadarPlot& p, const MeasurementNoise& learnt) const;
+
   // hot-path state (single thread)
   Tracker tracker_;
+  mutable std::mutex stats_mu_;
+  TrackerStats tracker_stats_;
+  std::uint32_t stats_tick_ = 0;
   std::atomic<std::size_t> track_count_{0};
   std::atomic<Time> latest_time_{0.0};
   std::atomic<Time> latest_adsb_{0.0};

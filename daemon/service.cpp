@@ -98,17 +98,22 @@ void Service::on_plot(const msg::RadarPlot& m, double received_unix_s, std::chro
   if (r != Reject::kNone) return reject(plot_rejected(r), r, "plot of sensor " + std::to_string(p.sensor));
   const auto it = radars_.find(p.sensor);
   if (it == radars_.end()) return reject(plot_rejected(Reject::kUnknownSensor), Reject::kUnknownSensor, "plot of sensor " + std::to_string(p.sensor));
-  if (!p.has_track_number)
+  if (!p.has_track_number && it->second->engine->radar().track_numbers == NumberingPolicy::kRadar)
     return reject(plot_rejected(Reject::kNoTrackNumber), Reject::kNoTrackNumber, "plot of sensor " + std::to_string(p.sensor));
   FilteredTrack ft;
-  bool ok;
+  PlotOutcome outcome;
   {
     std::lock_guard lk(it->second->hot_mu);
-    ok = it->second->engine->on_plot(p, ft, r);
+    outcome = it->second->engine->on_plot(p, ft, r);
   }
-  if (!ok) return reject(plot_rejected(r), r, "plot of sensor " + std::to_string(p.sensor) + " track " + std::to_string(p.track_number));
+  if (outcome == PlotOutcome::kRefused)
+    return reject(plot_rejected(r), r, "plot of sensor " + std::to_string(p.sensor) + " track " + std::to_string(p.track_number));
   counters_.add(Counter::kPlotAccepted);
   note_time(p.time);
+  if (outcome == PlotOutcome::kHeld) {
+    counters_.add(Counter::kPlotHeld);
+    return;
+  }
   thread_local msg::FilteredTrack out;
   dds::to_msg(ft, received_unix_s, out);
   if (w_track_->write(&out)) counters_.add(Counter::kTrackPublished);
@@ -198,6 +203,26 @@ void Service::publish_status() {
       ended[static_cast<std::size_t>(k)] += radar->engine->associations_ended(static_cast<AssociationEndReason>(k));
   }
   counters_.set(Counter::kAssociationStarted, started);
+  TrackerStats ts;
+  for (auto& [id, radar] : radars_) {
+    const TrackerStats t = radar->engine->tracker_stats();
+    ts.renumbered += t.renumbered;
+    ts.tentative_started += t.tentative_started;
+    ts.confirmed += t.confirmed;
+    ts.own_deleted += t.own_deleted;
+    ts.tentative_failed += t.tentative_failed;
+    ts.duplicates += t.duplicates;
+    ts.capped += t.capped;
+    ts.address_conflicts += t.address_conflicts;
+  }
+  counters_.set(Counter::kTrackRenumbered, ts.renumbered);
+  counters_.set(Counter::kTrackTentative, ts.tentative_started);
+  counters_.set(Counter::kTrackConfirmed, ts.confirmed);
+  counters_.set(Counter::kTrackDeleted, ts.own_deleted);
+  counters_.set(Counter::kTrackTentativeFailed, ts.tentative_failed);
+  counters_.set(Counter::kTrackDuplicate, ts.duplicates);
+  counters_.set(Counter::kTrackTentativeCapped, ts.capped);
+  counters_.set(Counter::kTrackAddressConflict, ts.address_conflicts);
   counters_.set(Counter::kAssociationInboxDropped, dropped);
   for (int k = 1; k < kAssociationEndReasons; ++k)
     counters_.set(association_ended(static_cast<AssociationEndReason>(k)), ended[static_cast<std::size_t>(k)]);

@@ -84,6 +84,7 @@ msg::AdsbReport to_msg(const AdsbReport& a) {
 void to_msg(const FilteredTrack& t, double plot_received_unix_s, msg::FilteredTrack& m) {
   m.sensor_id(t.sensor);
   m.track_number(t.track_number);
+  m.number_owner(static_cast<std::uint8_t>(t.number_owner));
   m.time_unix_s(t.time);
   m.lat_deg(t.position.lat_deg);
   m.lon_deg(t.position.lon_deg);
@@ -97,6 +98,8 @@ void to_msg(const FilteredTrack& t, double plot_received_unix_s, msg::FilteredTr
   m.range_m(t.polar.range_m);
   m.azimuth_deg(t.polar.azimuth_deg);
   m.elevation_deg(t.polar.elevation_deg);
+  m.has_address(t.has_address);
+  m.address(t.address);
   m.associated(t.associated);
   m.icao24(t.icao24);
   m.bias_version(t.bias_version);
@@ -107,6 +110,7 @@ FilteredTrack from_msg(const msg::FilteredTrack& m) {
   FilteredTrack t;
   t.sensor = m.sensor_id();
   t.track_number = m.track_number();
+  t.number_owner = m.number_owner() == 1 ? NumberOwner::kRadreg : NumberOwner::kRadar;
   t.time = m.time_unix_s();
   t.position = {m.lat_deg(), m.lon_deg(), m.height_m()};
   for (int i = 0; i < 3; ++i) {
@@ -116,6 +120,8 @@ FilteredTrack from_msg(const msg::FilteredTrack& m) {
   for (int r = 0; r < 6; ++r)
     for (int c = 0; c < 6; ++c) t.cov(r, c) = m.cov_enu()[static_cast<std::size_t>(r * 6 + c)];
   t.polar = {m.range_m(), m.azimuth_deg(), m.elevation_deg()};
+  t.has_address = m.has_address();
+  t.address = m.address();
   t.associated = m.associated();
   t.icao24 = m.icao24();
   t.bias_version = m.bias_version();

@@ -1,6 +1,6 @@
 // Track initiation for plots that carry no radar track number: M-of-N confirmation logic
 // ("initiator" in Stone Soup's vocabulary). The plot-to-track bookkeeping that uses it is
-// PlotTracker (tracking/plot_tracker.hpp); deletion is tracking/deleter.hpp.
+// the Tracker (tracking/tracker.hpp); deletion is tracking/deleter.hpp.
 //
 // A track has one detection *opportunity* per radar scan. Its HitHistory records, for each
 // opportunity, whether a plot was associated (hit) or not (miss). A tentative track is

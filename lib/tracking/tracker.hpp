@@ -1,29 +1,52 @@
 // The tracker of one radar (Stone Soup's vocabulary): it holds the tracks, and for every plot an
-// initiator decides whether the plot starts a track, a filter (tracking/filter.hpp) updates it,
-// and a deleter removes tracks that are no longer fed. radregd's engine and radreg-eval drive it.
+// initiator decides whether the plot starts a track, an associator-gate picks the track a plot
+// belongs to, a filter (tracking/filter.hpp) updates it, and a deleter removes tracks that are
+// no longer fed. radregd's engine and radreg-eval drive it plot by plot, in time order.
 //
-// Components:
-//   * initiator — RadarNumberInitiator: a plot carrying the radar's own track number belongs to
-//     the track of that number; the first plot of a number starts it at once (the radar's tracker
-//     has initiated it already), and so does the first plot after the track timed out;
-//   * filter    — one TrackFilter per track, the configured model;
-//   * deleter   — TimeoutDeleter: a track not updated for track_timeout_s of data time is deleted
-//     (the sweep is amortised: once per timeout of data time).
+// Two ways a plot finds its track, chosen per radar (NumberingPolicy):
+//   * the radar's number (kRadar, and kAuto for plots that carry one): the plot belongs to the
+//     track of its radar number; the first plot of a number starts the track at once (the
+//     radar's tracker has initiated it). A radar tracker that drops a track and restarts it
+//     under a new number is detected as continuity (RenumberConfig): a new number whose first
+//     plot falls in the gate of a track whose own number went silent within the last few scans
+//     (and whose Mode S address, if both have one, is the same) continues that track, which keeps
+//     its output number — one stable output track per aircraft, so the association (keyed by the
+//     output number) survives the renumbering. Silent numbered tracks are deleted after
+//     track_timeout_s (TimeoutDeleter).
+//   * radreg's own tracking (kOwn, and kAuto for plots without a number): nearest-neighbour
+//     gating of the plot against each track's predicted position (χ² gate on the NIS of the CV
+//     association filter's prediction and the plot's covariance; confirmed tracks first, then
+//     tentative ones; a track takes at most one plot per half scan, another plot in its gate is
+//     a duplicate), M-of-N confirmation of tentative tracks (MofNInitiator) with a speed limit,
+//     deletion after consecutive missed scans (MissDeleter). Tentative tracks are not published.
+//     Their number is bounded (max_tentative: a plot that would start one more is counted and
+//     dropped — a clutter flood cannot grow memory or starve the confirmed tracks, which are
+//     gated first). Confirmed own tracks get radreg's numbers, from first_own_number up, in a
+//     range no radar number of the same radar can take (NumberOwner says whose number it is).
+//
+// Each track carries two filters: the association filter (a constant-velocity Kalman filter with
+// generous process noise: gating, initiation and renumbering do not depend on the output filter,
+// so the α-β and pass-through baselines associate exactly as radreg does) and the output filter
+// (the configured model: what is published).
 // Time rules: a plot not newer than its track's state is rejected (kOutOfOrder), the track is
-// untouched. Memory: one filter per live track; deleted tracks are reported (take_deleted) so the
-// output side can dispose of them.
+// untouched. Memory: two filters per live track; deleted tracks are reported (drain_deleted).
 #pragma once
 
+#include <cstdint>
 #include <unordered_map>
 #include <vector>
 
+#include "tracking/deleter.hpp"
 #include "tracking/filter.hpp"
+#include "tracking/initiator.hpp"
 #include "tracking/measurement.hpp"
+#include "types/enum_names.hpp"
 #include "types/samples.hpp"
+#include "types/track.hpp"
 
 namespace radreg {
 
-/// Deletes a track that has not been updated for `timeout_s` (data time).
+/// Deletes a numbered track that has not been updated for `timeout_s` (data time).
 class TimeoutDeleter {
  public:
   explicit TimeoutDeleter(double timeout_s) : timeout_(timeout_s) {}
@@ -34,71 +57,170 @@ class TimeoutDeleter {
   double timeout_;
 };
 
-/// A plot with a radar track number belongs to that number's track: a new number, or a number
-/// whose track went silent for longer than the deleter's timeout, starts (restarts) it.
-class RadarNumberInitiator {
- public:
-  explicit RadarNumberInitiator(const TimeoutDeleter& deleter) : deleter_(deleter) {}
-  /// The plot at `now` (re)starts the track last updated at `last_update` (never updated: true).
-  bool starts(bool initialized, Time last_update, Time now) const {
-    return !initialized || deleter_.deletes(last_update, now);
-  }
+/// How a radar's plots find their tracks (see the header comment).
+enum class NumberingPolicy { kRadar, kOwn, kAuto };
+inline constexpr EnumName<NumberingPolicy> kNumberingPolicyNames[] = {
+    {NumberingPolicy::kRadar, "radar"}, {NumberingPolicy::kOwn, "own"}, {NumberingPolicy::kAuto, "auto"}};
 
- private:
-  TimeoutDeleter deleter_;
+struct OwnTrackingConfig {
+  MofNConfig confirm{3, 4};           ///< hits of the last opportunities to confirm
+  int max_misses = 5;                 ///< a confirmed track is deleted after this many missed scans in a row
+  double gate_nis = 16.27;            ///< χ²(3) at 99.9 %: the gate of a plot on a track
+  double max_speed_mps = 600.0;       ///< a tentative track faster than this fails (not an aircraft)
+  double miss_slack = 0.5;            ///< a plot may be this share of a scan late before it is a miss
+  double duplicate_fraction = 0.5;    ///< a track takes at most one plot per this share of a scan
+  std::size_t max_tentative = 4096;   ///< tentative tracks per radar (a flood bound)
+  TrackNumber first_own_number = 0x80000000u;  ///< radreg's numbers: [first_own_number, 2³²−1]
+};
+
+struct RenumberConfig {
+  bool enabled = true;
+  double max_silence_scans = 3.5;     ///< the old number went silent at most this many scans ago
+  double min_silence_scans = 0.5;     ///< ... and at least this many (not hit in the current scan)
+  double gate_nis = 16.27;            ///< the new number's first plot is in the old track's gate
+  std::uint32_t min_plots = 3;        ///< the old track has a velocity (not a one-plot track)
+  /// A continuity is provisional until this many more plots of the new number fell in the
+  /// track's gate; a plot outside it, or the old number coming back, undoes it (the old track
+  /// gets its state back, the new number its own track).
+  int verify_plots = 2;
 };
 
 struct TrackerConfig {
-  FilterSettings filter;          ///< the filter of every track
-  double track_timeout_s = 60.0;  ///< TimeoutDeleter
+  FilterSettings filter;              ///< the output filter of every track
+  /// The association filter: CV, generous process noise (manoeuvres), wide initial velocity.
+  CvConfig association{40.0, 2.0, 150.0, 20.0};
+  double scan_period_s = 4.0;
+  NumberingPolicy numbering = NumberingPolicy::kRadar;
+  double track_timeout_s = 60.0;      ///< TimeoutDeleter of numbered tracks
+  OwnTrackingConfig own;
+  RenumberConfig renumber;
 };
 
 struct Track {
-  TrackNumber number = 0;
-  TrackFilter filter;
-  Time last_update = 0.0;         ///< data time of the last plot that updated it
+  TrackNumber number = 0;             ///< the output number
+  NumberOwner owner = NumberOwner::kRadar;
+  bool numbered = false;              ///< follows a radar number (else radreg's own tracking)
+  TrackNumber radar_number = 0;       ///< the radar's current number (numbered tracks)
+  bool confirmed = false;             ///< published (numbered tracks are confirmed at once)
+  CvFilter gate;                      ///< the association filter
+  TrackFilter filter;                 ///< the output filter
+  HitHistory hits;                    ///< own tracks: hits and misses per scan
+  Time first_update = 0.0;
+  Time last_update = 0.0;             ///< data time of the last plot that updated it
+  Time deadline = 0.0;                ///< own tracks: the next miss is counted when time passes this
+  bool has_address = false;           ///< a Mode S address seen on its plots
+  Icao24 address = 0;
+  std::uint32_t plots = 0;
 };
 
 enum class TrackOutcome {
-  kUpdated,     ///< the plot updated its track
-  kStarted,     ///< the plot started (or restarted after a timeout) its track
-  kOutOfOrder,  ///< rejected: not newer than the track's state
+  kUpdated,      ///< the plot updated its (confirmed) track
+  kStarted,      ///< the plot started (or restarted after a timeout) its confirmed track
+  kRenumbered,   ///< the plot, with a new radar number, continued the track of an old one
+  kConfirmed,    ///< the plot confirmed a tentative own track (published from now on)
+  kTentative,    ///< the plot started or updated a tentative own track (not published)
+  kDuplicate,    ///< dropped: a second plot for a track already hit this scan
+  kCapped,       ///< dropped: it would start a tentative track beyond max_tentative
+  kOutOfOrder,   ///< rejected: not newer than the track's state
 };
 
 struct TrackUpdate {
   TrackOutcome outcome = TrackOutcome::kOutOfOrder;
-  const Track* track = nullptr;   ///< the track (valid until the next call), nullptr if rejected
+  const Track* track = nullptr;       ///< the track updated (valid until the next call), or nullptr
+  /// The track is confirmed and was updated by this plot: publish its state.
+  bool publish() const {
+    return track && track->confirmed &&
+           (outcome == TrackOutcome::kUpdated || outcome == TrackOutcome::kStarted ||
+            outcome == TrackOutcome::kRenumbered || outcome == TrackOutcome::kConfirmed);
+  }
+};
+
+struct TrackerStats {
+  std::uint64_t renumbered = 0;       ///< radar renumberings followed as continuity (and kept)
+  std::uint64_t renumber_undone = 0;  ///< provisional continuities undone by the verification
+  std::uint64_t tentative_started = 0;
+  std::uint64_t confirmed = 0;        ///< own tracks confirmed
+  std::uint64_t own_deleted = 0;      ///< confirmed own tracks deleted after misses
+  std::uint64_t tentative_failed = 0; ///< tentative tracks that failed M-of-N (or the speed limit)
+  std::uint64_t duplicates = 0;
+  std::uint64_t capped = 0;           ///< plots dropped by the tentative bound
+  std::uint64_t numbered_deleted = 0; ///< numbered tracks deleted by the timeout
+  std::uint64_t address_conflicts = 0;///< a plot's Mode S address differs from its track's
 };
 
 class Tracker {
  public:
   explicit Tracker(const TrackerConfig& cfg);
 
-  /// A plot carrying the radar's track number `number`, bias already removed.
-  TrackUpdate on_numbered(TrackNumber number, const Measurement& m);
+  /// One plot (its number and address from `plot`), its bias-corrected measurement `m`.
+  TrackUpdate on_plot(const RadarPlot& plot, const Measurement& m);
 
-  std::size_t size() const { return tracks_.size(); }
+  std::size_t size() const { return live_; }
+  std::size_t confirmed_count() const { return live_ - tentative_; }
+  std::size_t tentative_count() const { return tentative_; }
+  const TrackerStats& stats() const { return stats_; }
+  const TrackerConfig& config() const { return cfg_; }
+  /// The live confirmed track with this output number, or nullptr.
   const Track* find(TrackNumber number) const;
-  /// Numbers of the tracks deleted since the last call.
-  std::vector<TrackNumber> take_deleted();
-  /// Calls fn(number) for each track deleted since the last call, then forgets them (keeps the
-  /// list's capacity: no allocation in steady state).
+
+  /// Calls fn(output number) for each published track deleted since the last call, then forgets
+  /// them (keeps the list's capacity: no allocation in steady state).
   template <class F>
   void drain_deleted(F&& fn) {
     for (TrackNumber n : deleted_) fn(n);
     deleted_.clear();
   }
-  const TrackerConfig& config() const { return cfg_; }
 
  private:
-  void sweep(Time now);
+  using Slot = std::uint32_t;
+  static constexpr Slot kNone = ~Slot{0};
+
+  TrackUpdate on_numbered(const RadarPlot& plot, const Measurement& m);
+  TrackUpdate on_own(const RadarPlot& plot, const Measurement& m);
+  /// Records misses of own tracks and deletes tracks up to time t (amortised).
+  void advance(Time t);
+  Slot allocate();
+  void release(Slot s);
+  void start(Track& tr, const Measurement& m, const RadarPlot& plot);
+  bool update(Track& tr, const Measurement& m, const RadarPlot& plot);
+  /// NIS of z against the association filter's prediction of `tr` to m.time, or < 0 if not gated.
+  double gate_nis(const Track& tr, const Measurement& m, const ConvertedMeasurement& c, double gate) const;
+  /// The silent numbered track a new radar number continues, or kNone.
+  Slot continuity(const RadarPlot& plot, const Measurement& m);
+  TrackNumber allocate_own_number();
+  /// A provisional continuity: the old track before the new number took it over.
+  struct PendingLink {
+    Slot slot = 0;
+    TrackNumber old_number = 0;       // the radar number that went silent
+    TrackNumber new_number = 0;
+    Track before;                     // the track as it was
+    RadarPlot first_plot;             // the new number's first plot and its measurement
+    Measurement first;
+    int verified = 0;
+  };
+  /// Undoes pending link `k`: the old track back, the new number's plots on a track of their own.
+  void undo(std::size_t k);
+  std::vector<PendingLink> pending_;
 
   TrackerConfig cfg_;
-  TimeoutDeleter deleter_;
-  RadarNumberInitiator initiator_;
-  std::unordered_map<TrackNumber, Track> tracks_;
+  TimeoutDeleter timeout_;
+  MofNInitiator initiator_;
+  MissDeleter miss_deleter_;
+  std::vector<Track> slots_;
+  std::vector<bool> used_;
+  std::vector<Slot> free_;
+  std::vector<Slot> active_;                          // live slots (for gating and the sweep)
+  std::unordered_map<TrackNumber, Slot> by_radar_;    // radar number -> numbered track
+  std::unordered_map<TrackNumber, Slot> by_output_;   // output number -> confirmed track
+  // radar numbers whose track was deleted (timeout) and when: such a number coming back is the
+  // same aircraft, not a renumbering (forgotten after two timeouts: bounded memory)
+  std::unordered_map<TrackNumber, Time> retired_;
+  Time last_retired_sweep_ = -1e300;
   std::vector<TrackNumber> deleted_;
-  Time last_sweep_ = 0.0;
+  std::size_t live_ = 0, tentative_ = 0;
+  TrackNumber next_own_ = 0;
+  Time last_advance_ = -1e300;
+  TrackerStats stats_;
 };
 
 }  // namespace radreg

@@ -1,6 +1,6 @@
 // Per-plot cost of the tracking filters: predict + update of one plot on a track already running
 // (4 s period, ~90 km, 40 m / 0.1° / 0.15°), for CV, IMM (5 models), EMA-IMM (4 active models)
-// and α-β. Also the PlotTracker's cost per plot in a scan with 50 targets.
+// and α-β. Also radreg's own tracker per plot at 500 targets and 50 false plots per scan.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -15,7 +15,7 @@
 #include "tracking/ema_imm.hpp"
 #include "tracking/imm.hpp"
 #include "tracking/kalman.hpp"
-#include "tracking/plot_tracker.hpp"
+#include "tracking/tracker.hpp"
 
 namespace {
 
@@ -91,49 +91,63 @@ void BM_AlphaBetaUpdate(benchmark::State& state) {
 }
 
 // 50 targets on parallel tracks 5 km apart plus 20 clutter plots per scan: cost per plot.
-void BM_PlotTrackerPerPlot(benchmark::State& state) {
+// radreg's own tracking (tracking/tracker.hpp) on plots without numbers: 500 targets on straight
+// legs over the coverage and 50 false plots per scan, 20 scans, fed plot by plot in time order;
+// the time per plot (gating against every track, M-of-N, two filter updates per plot).
+void BM_OwnTrackerPerPlot(benchmark::State& state) {
+  const int targets = static_cast<int>(state.range(0)), clutter = static_cast<int>(state.range(1));
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::normal_distribution<double> g(0.0, 1.0);
-  PlotTracker tracker;
-  int scan = 0;
-  std::size_t plots_done = 0;
-  for (auto _ : state) {
-    state.PauseTiming();
-    std::vector<std::pair<Time, Polar>> scan_plots;
-    for (int i = 0; i < 50; ++i) {
-      const Time t = kT * scan;
-      const Vec3 p(-120e3 + 5e3 * i, -60e3 + 220.0 * t, 9000.0);
+  struct P {
+    Time t;
+    Polar z;
+  };
+  std::vector<Vec3> p0(static_cast<std::size_t>(targets)), v(static_cast<std::size_t>(targets));
+  for (int i = 0; i < targets; ++i) {
+    const double r = 20e3 + 200e3 * u(rng), a = 2.0 * 3.14159265358979 * u(rng), h = 250.0 * (0.5 + u(rng));
+    p0[static_cast<std::size_t>(i)] = Vec3(r * std::sin(a), r * std::cos(a), 3000.0 + 9000.0 * u(rng));
+    const double b = 2.0 * 3.14159265358979 * u(rng);
+    v[static_cast<std::size_t>(i)] = Vec3(h * std::sin(b), h * std::cos(b), 0.0);
+  }
+  std::vector<P> plots;
+  const int scans = 20;
+  for (int scan = 0; scan < scans; ++scan) {
+    const Time t0 = kT * scan;
+    for (int i = 0; i < targets; ++i) {
+      const Vec3 p = p0[static_cast<std::size_t>(i)] + v[static_cast<std::size_t>(i)] * t0;
       Polar z = enu_to_polar(p);
       z.range_m += 40.0 * g(rng);
       z.azimuth_deg = wrap_360(z.azimuth_deg + 0.1 * g(rng));
       z.elevation_deg += 0.15 * g(rng);
-      scan_plots.push_back({t + kT * z.azimuth_deg / 360.0, z});
+      plots.push_back({t0 + kT * z.azimuth_deg / 360.0, z});
     }
-    for (int c = 0; c < 20; ++c) {
-      Polar z{20e3 + 130e3 * u(rng), 360.0 * u(rng), 10.0 * u(rng)};
-      scan_plots.push_back({kT * scan + kT * z.azimuth_deg / 360.0, z});
-    }
-    std::sort(scan_plots.begin(), scan_plots.end(),
-              [](const auto& a, const auto& b) { return a.first < b.first; });
-    state.ResumeTiming();
-    for (const auto& [t, z] : scan_plots) benchmark::DoNotOptimize(tracker.process(t, z, kNoise));
-    plots_done += scan_plots.size();
-    ++scan;
-    if (scan == 60) {  // keep targets in coverage
-      state.PauseTiming();
-      tracker = PlotTracker{};
-      scan = 0;
-      state.ResumeTiming();
+    for (int c = 0; c < clutter; ++c) {
+      const Polar z{1e3 + 220e3 * u(rng), 360.0 * u(rng), 8.0 * u(rng)};
+      plots.push_back({t0 + kT * z.azimuth_deg / 360.0, z});
     }
   }
-  state.SetItemsProcessed(static_cast<std::int64_t>(plots_done));
+  std::sort(plots.begin(), plots.end(), [](const P& a, const P& b) { return a.t < b.t; });
+  TrackerConfig cfg;
+  cfg.scan_period_s = kT;
+  cfg.numbering = NumberingPolicy::kOwn;
+  const RadarPlot untracked;
+  std::size_t done = 0, confirmed = 0;
+  for (auto _ : state) {
+    Tracker tracker(cfg);
+    for (const P& p : plots) benchmark::DoNotOptimize(tracker.on_plot(untracked, Measurement{p.t, p.z, kNoise}));
+    done += plots.size();
+    confirmed = tracker.confirmed_count();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(done));
+  state.counters["us_per_plot"] = benchmark::Counter(static_cast<double>(done), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["confirmed_tracks"] = static_cast<double>(confirmed);
 }
 
 BENCHMARK(BM_CvUpdate);
 BENCHMARK(BM_ImmUpdate);
 BENCHMARK(BM_EmaImmUpdate);
 BENCHMARK(BM_AlphaBetaUpdate);
-BENCHMARK(BM_PlotTrackerPerPlot)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_OwnTrackerPerPlot)->Args({500, 50})->Args({50, 30})->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -146,7 +146,7 @@ OfflineResult run_offline(const SimOutput& sim, const DaemonConfig& cfg, bool ve
       continue;
     }
     Reject r;
-    if (engine.on_plot(plots[ip++].plot, ft, r)) out.tracks.push_back(ft);
+    if (engine.on_plot(plots[ip++].plot, ft, r) == PlotOutcome::kPublished) out.tracks.push_back(ft);
     if (engine.new_plots() >= cfg.live.bias.min_new_pairs) {
       const auto t0 = std::chrono::steady_clock::now();
       const WorkerResult w = engine.recompute_bias();
@@ -158,6 +158,10 @@ OfflineResult run_offline(const SimOutput& sim, const DaemonConfig& cfg, bool ve
         std::cerr << "worker at t=" << std::fixed << plots[ip - 1].plot.time << ": " << w.pairs << " pairs, "
                   << (w.accepted ? "accepted v" + std::to_string(w.estimate.version) : "not accepted: " + w.reason) << "\n";
     }
+  }
+  if (verbose) {
+    const TrackerStats t = engine.tracker_stats();
+    std::cerr << "tracker: renumbered " << t.renumbered << ", numbered deleted " << t.numbered_deleted << ", tentative " << t.tentative_started << "\n";
   }
   return out;
 }

@@ -52,7 +52,7 @@ TEST(Engine, EstimatesTheRigidBiasAndImprovesTracks) {
   for (const auto& sp : sim.radars.at(0).plots) {
     while (ia < sim.adsb.size() && sim.adsb[ia].report.time <= sp.plot.time) e.on_adsb(sim.adsb[ia++].report);
     Reject r;
-    ASSERT_TRUE(e.on_plot(sp.plot, ft, r));
+    ASSERT_EQ(e.on_plot(sp.plot, ft, r), PlotOutcome::kPublished);
     out.push_back(ft);
     if (e.new_plots() >= 300) accepted += e.recompute_bias().accepted;
   }
@@ -87,11 +87,11 @@ TEST(Engine, RejectsOutOfOrderPlotsOfATrack) {
   RadarPlot p = track_plot(3, 100.0, {50000, 10, 3});
   FilteredTrack ft;
   Reject rj;
-  EXPECT_TRUE(e.on_plot(p, ft, rj));
+  EXPECT_EQ(e.on_plot(p, ft, rj), PlotOutcome::kPublished);
   p.time = 104.0;
-  EXPECT_TRUE(e.on_plot(p, ft, rj));
+  EXPECT_EQ(e.on_plot(p, ft, rj), PlotOutcome::kPublished);
   p.time = 102.0;
-  EXPECT_FALSE(e.on_plot(p, ft, rj));
+  EXPECT_EQ(e.on_plot(p, ft, rj), PlotOutcome::kRefused);
   EXPECT_EQ(rj, Reject::kOutOfOrder);
   EXPECT_EQ(e.track_count(), 1u);
   // not enough data: no estimate, the bias stays version 0
@@ -112,7 +112,7 @@ TEST(Engine, HotPathAllocatesNothingOnceTracksAndTheInboxAreWarm) {
   double t = 1000.0;
   auto scan = [&] {  // one scan of 200 tracks on radial paths
     for (TrackNumber tn = 1; tn <= 200; ++tn)
-      ASSERT_TRUE(e.on_plot(track_plot(tn, t + 0.01 * tn, {30000.0 + 100.0 * tn + 0.2 * t, 1.7 * tn, 2.0}), ft, rj));
+      ASSERT_EQ(e.on_plot(track_plot(tn, t + 0.01 * tn, {30000.0 + 100.0 * tn + 0.2 * t, 1.7 * tn, 2.0}), ft, rj), PlotOutcome::kPublished);
     t += 4.0;
   };
   // three scans with the worker's drain in between: tracks created, both inbox buffers grown
@@ -128,6 +128,6 @@ TEST(Engine, HotPathAllocatesNothingOnceTracksAndTheInboxAreWarm) {
   // the counter is live: a new track does allocate
   const RadarPlot p = track_plot(999, t, {60000, 45, 3});
   const long b2 = test::allocation_count();
-  ASSERT_TRUE(e.on_plot(p, ft, rj));
+  ASSERT_EQ(e.on_plot(p, ft, rj), PlotOutcome::kPublished);
   EXPECT_GT(test::allocation_count(), b2);
 }

@@ -1,6 +1,7 @@
-// Track initiation and deletion for plots without radar track numbers: M-of-N logic, miss
-// deletion, and a multi-target scenario with clutter on a rotating radar.
-#include "tracking/plot_tracker.hpp"
+// The tracker: M-of-N logic and miss deletion of radreg's own tracks on plots without radar track
+// numbers (a multi-target scenario with clutter on a rotating radar), radar-numbered tracks and
+// the renumbering continuity.
+#include "tracking/tracker.hpp"
 
 #include <gtest/gtest.h>
 
@@ -127,40 +128,53 @@ struct ScenarioStats {
   int confirmed_left = 0;
 };
 
+TrackerConfig own_config(MofNConfig confirm, int max_misses) {
+  TrackerConfig c;
+  c.scan_period_s = kScan;
+  c.numbering = NumberingPolicy::kOwn;
+  c.filter.model = FilterModel::kCv;
+  c.own.confirm = confirm;
+  c.own.max_misses = max_misses;
+  return c;
+}
+
+RadarPlot untracked() { return RadarPlot{}; }
+
 /// 45 scans (180 s) of the targets above, Pd = 0.9, 30 clutter plots per scan uniform in range
 /// 20–150 km, azimuth, elevation 0–10°. Asserts what must hold for any M-of-N setting.
-ScenarioStats run_scenario(const PlotTrackerConfig& cfg, std::uint64_t seed) {
+ScenarioStats run_scenario(const TrackerConfig& cfg, std::uint64_t seed) {
   const std::vector<Target> tg = targets();
   std::mt19937_64 rng(seed);
-  PlotTracker tracker(cfg);
+  Tracker tracker(cfg);
   std::map<int, std::set<TrackNumber>> numbers_of_target;     // confirmed numbers fed by a target
   std::map<TrackNumber, std::map<int, int>> plots_of_number;  // number → target → plot count
-  std::map<int, std::vector<TrackNumber>> deleted_at_scan;
+  std::map<TrackNumber, int> deleted_at_scan;
   std::map<int, int> last_detected_scan;
   ScenarioStats st;
   constexpr int kScans = 45;
   for (int scan = 0; scan < kScans; ++scan) {
     for (const Plot& p : scan_plots(scan, tg, 0.9, 30, rng)) {
-      const PlotResult r = tracker.process(p.t, p.z, kNoise);
+      const TrackUpdate u = tracker.on_plot(untracked(), Measurement{p.t, p.z, kNoise});
       if (p.target < 0) ++st.clutter_plots;
       else last_detected_scan[p.target] = scan;
-      if (r.number != 0) {
-        EXPECT_GE(r.number, cfg.first_track_number);
-        ++plots_of_number[r.number][p.target];
-        if (p.target >= 0) numbers_of_target[p.target].insert(r.number);
+      if (u.publish()) {
+        EXPECT_GE(u.track->number, cfg.own.first_own_number);
+        EXPECT_EQ(u.track->owner, NumberOwner::kRadreg);
+        ++plots_of_number[u.track->number][p.target];
+        if (p.target >= 0) numbers_of_target[p.target].insert(u.track->number);
       }
+      tracker.drain_deleted([&](TrackNumber n) { deleted_at_scan[n] = scan; });
     }
-    tracker.advance(kScan * (scan + 1));
-    deleted_at_scan[scan] = tracker.take_deleted();
-    // From the 5th scan on, every live target has exactly one confirmed track at its position.
-    if (scan >= 4) {
+    // From the 6th scan on, every live target has exactly one confirmed track at its position.
+    if (scan >= 5) {
       const Time t = kScan * (scan + 1);
       for (int i = 0; i < static_cast<int>(tg.size()); ++i) {
         if (t > tg[i].end_s) continue;
         int near = 0;
-        for (const ManagedTrack& tr : tracker.tracks()) {
-          if (tr.status != TrackStatus::kConfirmed) continue;
-          CvFilter f = tr.filter;
+        for (const auto& [number, by_target] : plots_of_number) {
+          const Track* tr = tracker.find(number);
+          if (!tr) continue;
+          CvFilter f = tr->gate;
           f.predict(t);
           if ((f.position() - tg[i].at(t)).norm() < 1500.0) ++near;
         }
@@ -183,90 +197,136 @@ ScenarioStats run_scenario(const PlotTrackerConfig& cfg, std::uint64_t seed) {
     }
     if (2 * clutter > total) ++st.false_tracks;
   }
-  // Deletion: targets 0–2 stop at 80 s, 3–6 at 120 s; their tracks go when the 3rd missed scan
-  // after their last detection is counted (deadline = last hit + 1.5 periods, then one period per
-  // miss): not before, not later.
-  auto deleted_scan = [&](TrackNumber n) {
-    for (const auto& [scan, nums] : deleted_at_scan)
-      if (std::find(nums.begin(), nums.end(), n) != nums.end()) return scan;
-    return -1;
-  };
+  // Deletion: targets 0–2 stop at 80 s, 3–6 at 120 s; their tracks go when the max_misses-th
+  // missed scan after their last detection is counted: not before, not much later.
   for (int i = 0; i < static_cast<int>(tg.size()); ++i) {
     if (numbers_of_target[i].empty()) continue;
     const TrackNumber n = *numbers_of_target[i].begin();
     const int last_scan = last_detected_scan[i];
     EXPECT_GE(last_scan, static_cast<int>(tg[i].end_s / kScan) - 3);
-    const int s = deleted_scan(n);
-    EXPECT_GE(s, last_scan + 3) << "target " << i;
-    EXPECT_LE(s, last_scan + 4) << "target " << i;
+    EXPECT_TRUE(deleted_at_scan.count(n)) << "target " << i;
+    if (!deleted_at_scan.count(n)) continue;
+    EXPECT_GE(deleted_at_scan[n], last_scan + cfg.own.max_misses - 1) << "target " << i;
+    EXPECT_LE(deleted_at_scan[n], last_scan + cfg.own.max_misses + 1) << "target " << i;
     EXPECT_EQ(tracker.find(n), nullptr);
   }
   // Tentative tracks resolve within N scans: their count stays bounded by the clutter rate.
-  EXPECT_LT(tracker.tentative_count(), cfg.confirm.n * 30 + 10);
-  st.confirmed_left = tracker.confirmed_count();
+  EXPECT_LT(tracker.tentative_count(), static_cast<std::size_t>(cfg.own.confirm.n * 30 + 10));
+  st.confirmed_left = static_cast<int>(tracker.confirmed_count());
   return st;
 }
 
-TEST(PlotTracker, TwoOfThreeConfirmsTargetsRarelyClutterDeletesAfterMisses) {
-  const ScenarioStats st = run_scenario(PlotTrackerConfig{}, 2024);
+TEST(Tracker, TwoOfThreeConfirmsTargetsRarelyClutterDeletesAfterMisses) {
+  const ScenarioStats st = run_scenario(own_config({2, 3}, 3), 2024);
   EXPECT_GT(st.clutter_plots, 1300);
   // A clutter plot starts a tentative track that a second clutter plot must hit within 2 scans,
-  // inside a gate of ~10 km³ (for a second plot: 4σ of 100 m/s over a scan): about 0.4 % of the
-  // clutter plots here, densest at short range. Bound: 1 %.
+  // inside the gate of a one-plot track: rare, densest at short range. Bound: 1 %.
   EXPECT_LE(st.false_tracks, st.clutter_plots / 100);
   EXPECT_LE(st.confirmed_left, 2);  // only false tracks not yet deleted can remain
   RecordProperty("false_tracks", st.false_tracks);
 }
 
-TEST(PlotTracker, ThreeOfFourAlmostNeverConfirmsClutter) {
-  PlotTrackerConfig cfg;
-  cfg.confirm = {3, 4};
-  cfg.first_track_number = 1000;
-  const ScenarioStats st = run_scenario(cfg, 77);
+TEST(Tracker, TheDefaultThreeOfFourAlmostNeverConfirmsClutter) {
+  const TrackerConfig def;
+  const ScenarioStats st = run_scenario(own_config(def.own.confirm, def.own.max_misses), 77);
   EXPECT_LE(st.false_tracks, 1);
   EXPECT_LE(st.confirmed_left, 1);
   RecordProperty("false_tracks", st.false_tracks);
 }
 
-TEST(PlotTracker, TwoOfThreeAndSplitPlots) {
-  PlotTracker tracker;
+TEST(Tracker, TwoOfThreeAndSplitPlots) {
+  Tracker tracker(own_config({2, 3}, 3));
   const Vec3 p0(50e3, 50e3, 7000.0), v(-200.0, 50.0, 0.0);
   std::mt19937_64 rng(1);
+  auto plot = [&](Time t, const Polar& z) { return tracker.on_plot(untracked(), Measurement{t, z, kNoise}); };
   // Scan 0: the first plot starts a tentative track; a split plot 50 ms later is a duplicate.
-  PlotResult r = tracker.process(0.0, test::measure(p0, kNoise, rng), kNoise);
-  EXPECT_EQ(r.kind, PlotResult::Kind::kNewTrack);
-  EXPECT_EQ(r.number, 0u);
-  r = tracker.process(0.05, test::measure(p0 + 0.05 * v, kNoise, rng), kNoise);
-  EXPECT_EQ(r.kind, PlotResult::Kind::kDuplicate);
+  TrackUpdate r = plot(0.0, test::measure(p0, kNoise, rng));
+  EXPECT_EQ(r.outcome, TrackOutcome::kTentative);
+  EXPECT_FALSE(r.publish());
+  r = plot(0.05, test::measure(p0 + 0.05 * v, kNoise, rng));
+  EXPECT_EQ(r.outcome, TrackOutcome::kDuplicate);
   // Scan 1 missed; scan 2 confirms (hit, miss, hit).
-  r = tracker.process(8.0, test::measure(p0 + 8.0 * v, kNoise, rng), kNoise);
-  EXPECT_EQ(r.kind, PlotResult::Kind::kTentativeTrack);
-  EXPECT_TRUE(r.confirmed_now);
-  EXPECT_EQ(r.number, 1u);
-  r = tracker.process(12.0, test::measure(p0 + 12.0 * v, kNoise, rng), kNoise);
-  EXPECT_EQ(r.kind, PlotResult::Kind::kConfirmedTrack);
-  EXPECT_EQ(r.number, 1u);
-  EXPECT_GE(r.nis, 0.0);
+  r = plot(8.0, test::measure(p0 + 8.0 * v, kNoise, rng));
+  EXPECT_EQ(r.outcome, TrackOutcome::kConfirmed);
+  ASSERT_TRUE(r.publish());
+  const TrackNumber first = r.track->number;
+  EXPECT_EQ(first, TrackerConfig{}.own.first_own_number);
+  r = plot(12.0, test::measure(p0 + 12.0 * v, kNoise, rng));
+  EXPECT_EQ(r.outcome, TrackOutcome::kUpdated);
+  EXPECT_EQ(r.track->number, first);
   // A lone plot far away: a second tentative track that fails after two misses.
-  r = tracker.process(12.5, Polar{120e3, 200.0, 2.0}, kNoise);
-  EXPECT_EQ(r.kind, PlotResult::Kind::kNewTrack);
-  EXPECT_EQ(tracker.tentative_count(), 1);
-  tracker.advance(12.5 + 4.0 * 1.5 + 0.01);  // first miss
-  EXPECT_EQ(tracker.tentative_count(), 1);
-  tracker.advance(12.5 + 4.0 * 2.5 + 0.01);  // second miss: 2-of-3 impossible
-  EXPECT_EQ(tracker.tentative_count(), 0);
+  r = plot(12.5, Polar{120e3, 200.0, 2.0});
+  EXPECT_EQ(r.outcome, TrackOutcome::kTentative);
+  EXPECT_EQ(tracker.tentative_count(), 1u);
+  plot(12.5 + 4.0 * 2.5 + 0.01, Polar{20e3, 10.0, 2.0});  // second miss of the lone one: it fails
+  EXPECT_EQ(tracker.tentative_count(), 1u);               // (the new plot is a new tentative track)
+  EXPECT_EQ(tracker.stats().tentative_failed, 1u);
   // The confirmed track survives two misses, goes with the third.
-  tracker.advance(12.0 + 4.0 * 2.5 + 0.01);
-  EXPECT_EQ(tracker.confirmed_count(), 1);
-  EXPECT_TRUE(tracker.take_deleted().empty());
-  tracker.advance(12.0 + 4.0 * 3.5 + 0.01);
-  EXPECT_EQ(tracker.confirmed_count(), 0);
-  EXPECT_EQ(tracker.take_deleted(), std::vector<TrackNumber>{1u});
-  // The next confirmed track gets the next number.
-  tracker.process(100.0, test::measure(p0, kNoise, rng), kNoise);
-  r = tracker.process(104.0, test::measure(p0 + 4.0 * v, kNoise, rng), kNoise);
-  EXPECT_TRUE(r.confirmed_now);
-  EXPECT_EQ(r.number, 2u);
+  EXPECT_EQ(tracker.confirmed_count(), 1u);
+  plot(12.0 + 4.0 * 3.5 + 0.01, Polar{90e3, 250.0, 2.0});
+  EXPECT_EQ(tracker.confirmed_count(), 0u);
+  EXPECT_EQ(tracker.find(first), nullptr);
+  std::vector<TrackNumber> gone;
+  tracker.drain_deleted([&](TrackNumber n) { gone.push_back(n); });
+  EXPECT_EQ(gone, std::vector<TrackNumber>{first});
+}
+
+TEST(Tracker, TentativeTracksAreBoundedAndCounted) {
+  TrackerConfig cfg = own_config({3, 4}, 5);
+  cfg.own.max_tentative = 100;
+  Tracker tracker(cfg);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  // a flood: 2000 false plots in one scan
+  for (int k = 0; k < 2000; ++k) {
+    const Polar z{1e3 + 200e3 * u(rng), 360.0 * u(rng), 8.0 * u(rng)};
+    tracker.on_plot(untracked(), Measurement{k * kScan / 2000.0, z, kNoise});
+  }
+  EXPECT_EQ(tracker.tentative_count(), 100u);
+  EXPECT_GT(tracker.stats().capped, 1800u);
+}
+
+TEST(Tracker, RadarNumbersStartTracksAtOnceAndRenumberingIsFollowed) {
+  TrackerConfig cfg;
+  cfg.scan_period_s = kScan;
+  cfg.filter.model = FilterModel::kCv;
+  Tracker tracker(cfg);
+  std::mt19937_64 rng(5);
+  const Vec3 p0(40e3, -60e3, 9000.0), v(180.0, 120.0, 0.0);
+  const Vec3 q0(-70e3, 20e3, 11000.0), w(-200.0, -40.0, 0.0);
+  auto numbered = [](TrackNumber n) {
+    RadarPlot p;
+    p.has_track_number = true;
+    p.track_number = n;
+    return p;
+  };
+  TrackNumber out_a = 0, out_b = 0;
+  for (int scan = 0; scan < 30; ++scan) {
+    const Time t = kScan * scan;
+    // aircraft A changes its radar number from 17 to 42 at scan 15; B keeps 23
+    // (a TrackUpdate's track is valid until the next call)
+    const TrackUpdate a = tracker.on_plot(numbered(scan < 15 ? 17 : 42), Measurement{t, test::measure(p0 + t * v, kNoise, rng), kNoise});
+    ASSERT_TRUE(a.publish());
+    if (scan == 0) {
+      EXPECT_EQ(a.outcome, TrackOutcome::kStarted);
+      out_a = a.track->number;
+      EXPECT_EQ(out_a, 17u);
+      EXPECT_EQ(a.track->owner, NumberOwner::kRadar);
+    }
+    if (scan == 15) {
+      EXPECT_EQ(a.outcome, TrackOutcome::kRenumbered);
+    }
+    EXPECT_EQ(a.track->number, out_a) << scan;
+    const TrackUpdate b = tracker.on_plot(numbered(23), Measurement{t + 1.0, test::measure(q0 + (t + 1.0) * w, kNoise, rng), kNoise});
+    ASSERT_TRUE(b.publish());
+    if (scan == 0) out_b = b.track->number;
+    EXPECT_EQ(b.track->number, out_b) << scan;
+  }
+  EXPECT_EQ(tracker.stats().renumbered, 1u);
+  // a brand-new number far from every silent track is a new track
+  const TrackUpdate c = tracker.on_plot(numbered(99), Measurement{200.0, Polar{150e3, 300.0, 3.0}, kNoise});
+  EXPECT_EQ(c.outcome, TrackOutcome::kStarted);
+  EXPECT_EQ(c.track->number, 99u);
 }
 
 }  // namespace
