@@ -83,6 +83,7 @@ struct GroundVector {
 
 /// One CAT021 record. Absent optional = item not in the record.
 struct Record {
+  static constexpr int kCategory = cat021::kCategory;
   std::optional<DataSourceId> data_source;          ///< I021/010
   std::optional<TargetReportDescriptor> descriptor; ///< I021/040
   std::optional<double> toa_position_s;   ///< I021/071 time of applicability of position, s of day

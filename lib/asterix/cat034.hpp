@@ -23,6 +23,7 @@ enum MessageType : std::uint8_t {
 
 /// One CAT034 record. Absent optional = item not in the record.
 struct Record {
+  static constexpr int kCategory = cat034::kCategory;
   std::optional<DataSourceId> data_source;     ///< I034/010
   std::optional<std::uint8_t> message_type;    ///< I034/000, see MessageType
   std::optional<double> time_of_day_s;         ///< I034/030, s since UTC midnight, LSB 1/128

@@ -41,32 +41,13 @@ struct TargetReportDescriptor {
   bool operator==(const TargetReportDescriptor&) const = default;
 };
 
-/// I048/040 Measured position in slant polar co-ordinates.
-struct PolarPosition {
-  double rho_nm = 0.0;     ///< slant range, NM, LSB 1/256 NM, [0, 256)
-  double theta_deg = 0.0;  ///< azimuth, degrees clockwise from north, LSB 360/2^16, [0, 360)
-  double rho_m() const { return rho_nm * kMetresPerNm; }  ///< slant range, metres
-  bool operator==(const PolarPosition&) const = default;
-};
-
+/// I048/040 Measured position in slant polar co-ordinates: rho LSB 1/256 NM, [0, 256).
+using PolarPosition = asterix::PolarPosition;
 /// I048/070 Mode-3/A code in octal representation.
-struct Mode3A {
-  bool not_validated = false;  ///< V bit
-  bool garbled = false;        ///< G bit
-  bool not_extracted = false;  ///< L bit: code not extracted during the last scan (smoothed)
-  std::uint16_t code = 0;      ///< 12 bits; printed in octal it gives the 4 squawk digits
-  bool operator==(const Mode3A&) const = default;
-};
-
-/// I048/090 Flight level (Mode C / Mode S altitude), binary.
-struct FlightLevel {
-  bool not_validated = false;  ///< V bit
-  bool garbled = false;        ///< G bit
-  double fl = 0.0;  ///< flight level (100 ft of pressure altitude), LSB 1/4 FL, two's complement
-  double pressure_altitude_ft() const { return fl * kFeetPerFlightLevel; }
-  double pressure_altitude_m() const { return fl * kFeetPerFlightLevel * kMetresPerFoot; }
-  bool operator==(const FlightLevel&) const = default;
-};
+using Mode3A = asterix::Mode3A;
+/// I048/090 Flight level (Mode C / Mode S altitude), binary, two's complement (see cat048.cpp on
+/// the editions' signedness).
+using FlightLevel = asterix::FlightLevel;
 
 /// I048/130 Radar plot characteristics (compound: each subfield optional).
 struct PlotCharacteristics {
@@ -80,23 +61,11 @@ struct PlotCharacteristics {
   bool operator==(const PlotCharacteristics&) const = default;
 };
 
-/// I048/042 Calculated position in the radar-local Cartesian plane (x east, y north).
-struct CartesianPosition {
-  double x_nm = 0.0;  ///< NM, LSB 1/128 NM, [-256, 256)
-  double y_nm = 0.0;  ///< NM, LSB 1/128 NM, [-256, 256)
-  double x_m() const { return x_nm * kMetresPerNm; }
-  double y_m() const { return y_nm * kMetresPerNm; }
-  bool operator==(const CartesianPosition&) const = default;
-};
-
+/// I048/042 Calculated position in the radar-local Cartesian plane (x east, y north), LSB
+/// 1/128 NM, [-256, 256).
+using CartesianPosition = asterix::CartesianPosition;
 /// I048/200 Calculated track velocity in polar co-ordinates.
-struct PolarVelocity {
-  double ground_speed_nm_s = 0.0;  ///< NM/s, LSB 2^-14 NM/s, [0, 4)
-  double heading_deg = 0.0;        ///< degrees clockwise from north, LSB 360/2^16, [0, 360)
-  double ground_speed_mps() const { return ground_speed_nm_s * kMetresPerNm; }
-  double ground_speed_kt() const { return ground_speed_nm_s * 3600.0; }
-  bool operator==(const PolarVelocity&) const = default;
-};
+using PolarVelocity = asterix::PolarVelocity;
 
 /// I048/170 Track status (first part and first extension).
 struct TrackStatus {
@@ -115,6 +84,7 @@ struct TrackStatus {
 
 /// One CAT048 record. Absent optional = item not in the record.
 struct Record {
+  static constexpr int kCategory = cat048::kCategory;
   std::optional<DataSourceId> data_source;         ///< I048/010
   std::optional<double> time_of_day_s;             ///< I048/140, s since UTC midnight, LSB 1/128
   std::optional<TargetReportDescriptor> descriptor;  ///< I048/020

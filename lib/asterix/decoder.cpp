@@ -1,8 +1,9 @@
 #include "asterix/decoder.hpp"
 
 #include <string>
+#include <utility>
 
-#include "asterix/uap.hpp"
+#include "asterix/record_codec.hpp"
 #include "asterix/wire.hpp"
 
 namespace radreg::asterix {
@@ -11,94 +12,21 @@ namespace {
 
 using wire::Bytes;
 
-const detail::Uap* uap_for(int category) {
-  switch (category) {
-    case 48: return &detail::cat048_uap();
-    case 21: return &detail::cat021_uap();
-    case 34: return &detail::cat034_uap();
-    default: return nullptr;
-  }
+/// Makes the Record of `category` the value of `v` (value-initialised); nullptr if unsupported.
+template <std::size_t... I>
+void* emplace_record(RecordValue& v, int category, std::index_sequence<I...>) {
+  void* p = nullptr;
+  (void)((std::variant_alternative_t<I, RecordValue>::kCategory == category ? (p = &v.emplace<I>(), true) : false) ||
+         ...);
+  return p;
 }
 
-std::string frn_label(const detail::Uap& uap, int frn) {
-  const char* n = frn <= uap.n_items ? uap.items[frn - 1].name : nullptr;
-  return n ? std::string(n) : "FRN " + std::to_string(frn);
+const void* record_of(const RecordValue& v) {
+  return std::visit([](const auto& r) -> const void* { return &r; }, v);
 }
 
-/// Decode one record of `Rec` starting at data[pos] (data ends at the end of the block).
-/// On success advances pos and fills rec/items; on failure fills err (offsets absolute).
-template <typename Rec>
-bool decode_record(const detail::Uap& uap, Bytes data, std::size_t& pos, std::size_t abs_base,
-                   Rec& rec, std::uint64_t& items, DecodeError& err) {
-  const std::size_t start = pos;
-  const int max_fspec = (uap.n_items + 6) / 7;
-  err.category = uap.category;
-
-  // FSPEC
-  std::uint64_t bits = 0;
-  int n_fspec = 0;
-  for (;;) {
-    if (pos >= data.size()) {
-      err.offset = abs_base + pos;
-      err.item = "FSPEC";
-      err.message = "FSPEC runs past the end of the block";
-      return false;
-    }
-    if (n_fspec == max_fspec) {
-      err.offset = abs_base + pos;
-      err.item = "FSPEC";
-      err.message = "FSPEC longer than the UAP (" + std::to_string(max_fspec) + " octets)";
-      return false;
-    }
-    const std::uint8_t o = data[pos++];
-    for (int b = 7; b >= 1; --b) {
-      if ((o >> b) & 1) bits |= std::uint64_t{1} << (n_fspec * 7 + (7 - b));
-    }
-    ++n_fspec;
-    if ((o & 1) == 0) break;
-  }
-  if (bits == 0) {
-    err.offset = abs_base + start;
-    err.item = "FSPEC";
-    err.message = "empty FSPEC (no item announced)";
-    return false;
-  }
-
-  // Items, in FRN order.
-  for (int frn = 1; frn <= 64; ++frn) {
-    if (((bits >> (frn - 1)) & 1) == 0) continue;
-    if (frn > uap.n_items || uap.items[frn - 1].rule == wire::Rule::kUndefined) {
-      err.offset = abs_base + start;
-      err.item = "FSPEC";
-      err.message = "FSPEC announces " + frn_label(uap, frn) + ", which is not in the CAT" +
-                    std::to_string(uap.category) + " UAP (spare)";
-      return false;
-    }
-    const wire::ItemSpec& spec = uap.items[frn - 1];
-    wire::RuleFailure why;
-    auto len = wire::item_length(spec, data.subspan(pos), why);
-    if (!len) {
-      err.offset = abs_base + pos + why.offset;
-      err.item = spec.name;
-      err.message = why.message;
-      return false;
-    }
-    std::string perr;
-    if (!detail::parse_item(frn, data.subspan(pos, *len), rec, perr)) {
-      err.offset = abs_base + pos;
-      err.item = spec.name;
-      err.message = perr;
-      return false;
-    }
-    pos += *len;
-  }
-  items = bits;
-  return true;
-}
-
-template <typename Rec>
-void decode_block_records(const detail::Uap& uap, Bytes block, std::size_t abs_block,
-                          std::size_t block_index, DecodeResult& out) {
+void decode_block_records(const detail::Uap& uap, Bytes block, std::size_t abs_block, std::size_t block_index,
+                          DecodeResult& out) {
   BlockInfo& info = out.blocks[block_index];
   std::size_t pos = 3;
   while (pos < block.size()) {
@@ -106,35 +34,73 @@ void decode_block_records(const detail::Uap& uap, Bytes block, std::size_t abs_b
     dr.category = static_cast<std::uint8_t>(uap.category);
     dr.offset = abs_block + pos;
     dr.block_index = block_index;
-    Rec rec;
+    void* rec = emplace_record(dr.value, uap.category, std::make_index_sequence<std::variant_size_v<RecordValue>>{});
     DecodeError err;
+    detail::RecordResult res;
     const std::size_t start = pos;
-    if (!decode_record(uap, block, pos, abs_block, rec, dr.items, err)) {
+    if (!detail::decode_record(uap, block, pos, abs_block, rec, res, err)) {
       out.errors.push_back(std::move(err));
       info.complete = false;
       return;
     }
     dr.length = pos - start;
-    dr.value = std::move(rec);
+    dr.items = res.items;
+    dr.out_of_limits = res.out_of_limits;
+    dr.uap_variation = res.uap->variation_index;
     out.records.push_back(std::move(dr));
     ++info.records;
   }
   info.complete = true;
 }
 
-}  // namespace
-
-bool is_supported_category(int category) { return uap_for(category) != nullptr; }
-
-const char* uap_item_name(int category, int frn) {
-  const detail::Uap* u = uap_for(category);
-  if (!u || frn < 1 || frn > u->n_items) return nullptr;
-  return u->items[frn - 1].name;
+const detail::Uap* variation(int category, int index) {
+  const detail::Uap* u = detail::uap_for(category);
+  if (!u || index == 0) return u;
+  return u->variations.size() > static_cast<std::size_t>(index) ? u->variations[index] : nullptr;
 }
 
-int uap_size(int category) {
-  const detail::Uap* u = uap_for(category);
-  return u ? u->n_items : 0;
+struct Collector final : table::ElementVisitor {
+  std::vector<ElementValue>& out;
+  int frn = 0;
+  const char* item = "";
+  explicit Collector(std::vector<ElementValue>& o) : out(o) {}
+  void number(const std::string& name, std::size_t index, double value) override {
+    out.push_back({frn, item, name, index, value, std::nullopt});
+  }
+  void text(const std::string& name, std::size_t index, const std::string& value) override {
+    out.push_back({frn, item, name, index, 0.0, value});
+  }
+};
+
+}  // namespace
+
+bool is_supported_category(int category) { return detail::uap_for(category) != nullptr; }
+
+const char* uap_item_name(int category, int frn, int variation_index) {
+  const detail::Uap* u = variation(category, variation_index);
+  if (!u || frn < 1 || frn > static_cast<int>(u->items.size())) return nullptr;
+  return u->items[frn - 1].spec.name;
+}
+
+int uap_size(int category, int variation_index) {
+  const detail::Uap* u = variation(category, variation_index);
+  return u ? static_cast<int>(u->items.size()) : 0;
+}
+
+std::vector<ElementValue> element_values(const DecodedRecord& d) {
+  std::vector<ElementValue> out;
+  const detail::Uap* u = variation(d.category, d.uap_variation);
+  if (!u) return out;
+  const void* rec = record_of(d.value);
+  Collector c(out);
+  for (std::size_t k = 0; k < u->items.size(); ++k) {
+    const detail::UapItem& item = u->items[k];
+    if (!((d.items >> k) & 1) || !item.codec || !item.codec->present(rec)) continue;
+    c.frn = static_cast<int>(k + 1);
+    c.item = item.spec.name;
+    item.codec->visit(rec, "", c);
+  }
+  return out;
 }
 
 void decode(std::span<const std::uint8_t> bytes, DecodeResult& out, std::size_t base) {
@@ -160,21 +126,15 @@ void decode(std::span<const std::uint8_t> bytes, DecodeResult& out, std::size_t 
                                 std::to_string(left) + " octets left)"});
       return;
     }
+    const detail::Uap* uap = detail::uap_for(cat);
     BlockInfo info;
     info.category = static_cast<std::uint8_t>(cat);
     info.offset = base + pos;
     info.length = len;
-    info.supported = is_supported_category(cat);
+    info.supported = uap != nullptr;
     info.complete = !info.supported;
     out.blocks.push_back(info);
-    const std::size_t idx = out.blocks.size() - 1;
-    const Bytes block = bytes.subspan(pos, len);
-    switch (cat) {
-      case 48: decode_block_records<cat048::Record>(detail::cat048_uap(), block, base + pos, idx, out); break;
-      case 21: decode_block_records<cat021::Record>(detail::cat021_uap(), block, base + pos, idx, out); break;
-      case 34: decode_block_records<cat034::Record>(detail::cat034_uap(), block, base + pos, idx, out); break;
-      default: break;
-    }
+    if (uap) decode_block_records(*uap, bytes.subspan(pos, len), base + pos, out.blocks.size() - 1, out);
     pos += len;
   }
 }

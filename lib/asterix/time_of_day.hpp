@@ -16,4 +16,14 @@ Time utc_midnight(Time t);
 /// is used as an offset from a midnight); a non-finite input gives NaN.
 Time resolve_time_of_day(double tod_s, Time reference);
 
+/// Period of a truncated time of day (I001/141): the time of day modulo 512 s.
+inline constexpr double kTruncatedTimeOfDayPeriod = 512.0;
+
+/// The instant nearest to `reference` whose UTC time of day, modulo 512 s, is `truncated_s`
+/// (CAT001 I141). Correct when the reference is within +-256 s of the true time. The time of
+/// day restarts at midnight (86400 is not a multiple of 512), so the candidates on the days
+/// before, of and after the reference are all considered. Non-finite input, or `truncated_s`
+/// outside [0, 512): NaN.
+Time resolve_truncated_time_of_day(double truncated_s, Time reference);
+
 }  // namespace radreg::asterix

@@ -26,9 +26,9 @@ std::string DecodeError::to_string() const {
 
 namespace wire {
 
-std::optional<std::size_t> fx_chain_length(Bytes data) {
-  for (std::size_t i = 0; i < data.size(); ++i) {
-    if ((data[i] & 0x01) == 0) return i + 1;
+std::optional<std::size_t> fx_chain_length(Bytes data, std::size_t part) {
+  for (std::size_t end = part; end <= data.size(); end += part) {
+    if ((data[end - 1] & 0x01) == 0) return end;
   }
   return std::nullopt;
 }
@@ -46,7 +46,7 @@ std::optional<std::size_t> item_length(const ItemSpec& spec, Bytes data, RuleFai
       }
       return spec.size;
     case Rule::kExtended: {
-      auto n = fx_chain_length(data);
+      auto n = fx_chain_length(data, spec.size ? spec.size : 1);
       if (!n) why = {0, "extended item: FX chain runs past the end of the block"};
       return n;
     }
@@ -109,6 +109,9 @@ std::optional<std::size_t> item_length(const ItemSpec& spec, Bytes data, RuleFai
       }
       return pos;
     }
+    case Rule::kRandomFieldSequencing:
+      why = {0, "random field sequencing inside a compound item"};
+      return std::nullopt;
   }
   why = {0, "bad rule"};
   return std::nullopt;

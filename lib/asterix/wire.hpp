@@ -62,10 +62,14 @@ inline void put32(std::vector<std::uint8_t>& o, std::uint32_t v) {
 enum class Rule : std::uint8_t {
   kUndefined,   ///< spare / not in the UAP: its length cannot be known
   kFixed,       ///< `size` octets
-  kExtended,    ///< 1-octet parts chained by the FX bit (bit 1) of each part
+  kExtended,    ///< parts of `size` octets (0 or 1: one) chained by the FX bit ending each part
   kRepetitive,  ///< 1-octet repetition factor REP, then REP x `size` octets
   kExplicit,    ///< 1-octet length (counting itself), then the rest (RE and SP fields)
   kCompound,    ///< FX-chained primary subfield, then the present subfields in order
+  /// Random field sequencing (CAT001/CAT002 "RFS"): a count N, then N times an FRN octet and
+  /// that FRN's item. Its extent needs the UAP: the record decoder follows it, item_length()
+  /// cannot.
+  kRandomFieldSequencing,
 };
 
 struct SubfieldSpec {
@@ -91,8 +95,9 @@ struct RuleFailure {
 /// reason it cannot be determined within `data`. Never reads outside `data`.
 std::optional<std::size_t> item_length(const ItemSpec& spec, Bytes data, RuleFailure& why);
 
-/// Number of octets of an FX-chained field (extended item or compound primary) at data[0].
-std::optional<std::size_t> fx_chain_length(Bytes data);
+/// Number of octets of an FX-chained field (extended item or compound primary) at data[0], made
+/// of parts of `part` octets whose last bit is the FX bit.
+std::optional<std::size_t> fx_chain_length(Bytes data, std::size_t part = 1);
 
 // ---- quantities ----------------------------------------------------------------------------
 

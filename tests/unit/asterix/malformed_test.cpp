@@ -195,7 +195,7 @@ TEST(Malformed, EveryTruncationOfEveryRealDatagram) {
   // error for every cut that is not at a block boundary. Then also patch LEN to the cut so the
   // header is consistent and the records themselves are truncated.
   std::size_t cuts = 0, rejected = 0, len_patched = 0, len_patched_rejected = 0;
-  for (const char* name : {kGps79, kGps6s, kPcap48, kPcap62, kAst21}) {
+  for (const char* name : {kGps79, kGps6s, kPcap48, kPcap62Cat065, kAst21, kGpsCat001, kAst001}) {
     std::size_t n = 0;
     for (const auto& dg : datagrams_of(name)) {
       if (++n > 400) break;  // plenty; keeps the test fast
@@ -246,7 +246,7 @@ TEST(Malformed, RandomCorruptionNeverCrashes) {
   // self-consistent.
   std::mt19937 rng(42);
   std::vector<Bytes> seeds;
-  for (const char* name : {kGps79, kGps6s, kPcap48, kAst21})
+  for (const char* name : {kGps79, kGps6s, kPcap48, kAst21, kPcap62, kPcap62Cat065, kGpsCat001, kAst001})
     for (const auto& dg : datagrams_of(name)) seeds.push_back(dg);
   std::size_t runs = 0, with_errors = 0, records = 0;
   for (int i = 0; i < 30000; ++i) {
@@ -277,4 +277,64 @@ TEST(Malformed, RandomCorruptionNeverCrashes) {
   }
   EXPECT_GT(with_errors, runs / 10);
   EXPECT_GT(records, runs / 10);  // most edits break LEN, but many records still decode
+}
+
+TEST(Malformed, Cat001RecordWithoutDescriptorHasNoUap) {
+  // FRN 1 (I010) and FRN 3: the item at FRN 3 is I040 in the plot UAP and I161 in the track
+  // UAP; without I020 the record cannot be read.
+  expect_error(block(1, cat(fspec({1, 3}), {20, 130, 1, 2, 3, 4})), 3, 1, "I001/020", "plot or track");
+  // Only the items common to both UAPs: decodable (as the plot UAP names them).
+  const DecodeResult r = dec(block(1, cat(fspec({1}), {20, 130})));
+  ASSERT_TRUE(r.ok()) << r.errors[0].to_string();
+  ASSERT_EQ(r.records.size(), 1u);
+  EXPECT_EQ(std::get<cat001::Record>(r.records[0].value).data_source, (DataSourceId{20, 130}));
+}
+
+TEST(Malformed, Cat001FspecAnnouncesAnFrnOfTheOtherUap) {
+  // FRN 22 (I150) exists only in the track UAP: a plot announcing it is malformed.
+  const Bytes plot = cat(fspec({2, 22}), {0x00, 0x80});
+  expect_error(block(1, plot), 3, 1, "FSPEC", "FRN 22");
+  const Bytes track = cat(fspec({2, 22}), {0x80, 0x80});
+  const DecodeResult r = dec(block(1, track));
+  ASSERT_TRUE(r.ok()) << r.errors[0].to_string();
+  EXPECT_EQ(r.records[0].uap_variation, 1);
+  EXPECT_TRUE(std::get<cat001::Record>(r.records[0].value).x_pulse->mode_3a);
+}
+
+TEST(Malformed, RandomFieldSequencingExtent) {
+  // CAT002 RFS (FRN 14): 2 fields, I002/000 (FRN 2, 1 octet) and I002/030 (FRN 4, 3 octets);
+  // the items inside are skipped, the record after it is read.
+  const Bytes rfs = cat(fspec({1, 14}), {20, 130, 2, 2, 0x01, 4, 0x01, 0x02, 0x03});
+  const Bytes next = cat(fspec({2}), {0x02});
+  const DecodeResult r = dec(block(2, cat(rfs, next)));
+  ASSERT_TRUE(r.ok()) << r.errors[0].to_string();
+  ASSERT_EQ(r.records.size(), 2u);
+  EXPECT_EQ(r.records[0].length, rfs.size());
+  EXPECT_EQ(std::get<cat002::Record>(r.records[1].value).message_type, 2);
+  // A field past the end, an FRN that is not in the UAP, and RFS inside RFS are rejected.
+  expect_error(block(2, cat(fspec({14}), {2, 2, 0x01})), 8, 2, "I002/RFS", "field 2");
+  expect_error(block(2, cat(fspec({14}), {1, 12, 0x01})), 6, 2, "I002/RFS", "FRN 12");
+  expect_error(block(2, cat(fspec({14}), {1, 14, 0x00})), 6, 2, "I002/RFS", "FRN 14");
+  expect_error(block(2, cat(fspec({14}), {1, 4, 0x01})), 7, 2, "I002/RFS", "I002/030");
+}
+
+TEST(Malformed, ValuesOutsideTheLimitsAreFlaggedNotDropped) {
+  // I048/140 time of day 86400 s (raw 0xA8C000) is beyond the day; I062/105 latitude 91 deg.
+  const DecodeResult r = dec(block(48, cat(fspec({1, 2}), {20, 4, 0xA8, 0xC0, 0x00})));
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r.records.size(), 1u);
+  EXPECT_EQ(r.records[0].out_of_limits, std::uint64_t{1} << 1);  // FRN 2
+  EXPECT_EQ(std::get<cat048::Record>(r.records[0].value).time_of_day_s, 86400.0);
+  std::vector<std::uint8_t> out;
+  const auto e = encode_record(std::get<cat048::Record>(r.records[0].value), out);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->item, "I048/140");
+  EXPECT_NE(e->message.find("86400"), std::string::npos) << e->message;
+  const std::uint32_t lat = static_cast<std::uint32_t>(91.0 * 33554432 / 180);
+  const Bytes pos = {static_cast<std::uint8_t>(lat >> 24), static_cast<std::uint8_t>(lat >> 16),
+                     static_cast<std::uint8_t>(lat >> 8), static_cast<std::uint8_t>(lat), 0, 0, 0, 0};
+  const DecodeResult r62 = dec(block(62, cat(fspec({5}), pos)));
+  ASSERT_TRUE(r62.ok());
+  EXPECT_EQ(r62.records[0].out_of_limits, std::uint64_t{1} << 4);  // FRN 5
+  EXPECT_NEAR(std::get<cat062::Record>(r62.records[0].value).position->lat_deg, 91.0, 1e-5);
 }

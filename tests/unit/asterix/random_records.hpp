@@ -7,9 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "asterix/cat001.hpp"
+#include "asterix/cat002.hpp"
 #include "asterix/cat021.hpp"
 #include "asterix/cat034.hpp"
 #include "asterix/cat048.hpp"
+#include "asterix/cat062.hpp"
 #include "asterix/wire.hpp"
 
 namespace asterix_test {
@@ -84,8 +87,10 @@ class RandomRecords {
                                              int_(-8388608, 8388607) * (180.0 / 8388608)};
     if (has()) r.position_hr = cat021::Position{int_(-536870912, 536870912) * (180.0 / 1073741824),
                                                 int_(-1073741824, 1073741823) * (180.0 / 1073741824)};
-    if (has()) r.geometric_height_ft = int_(-32768, 32767) * 6.25;
-    if (has()) r.flight_level = int_(-32768, 32767) / 4.0;
+    // I021/140 and I021/145 over the specification's limits (the encoder refuses values beyond
+    // them): [-1500, 150000) ft and [-15, 1500) FL.
+    if (has()) r.geometric_height_ft = int_(-240, 23999) * 6.25;
+    if (has()) r.flight_level = int_(-60, 5999) / 4.0;
     if (has()) r.target_address = bits(24);
     if (has()) r.target_id = callsign();
     if (has()) {
@@ -120,6 +125,135 @@ class RandomRecords {
     return r;
   }
 
+  /// A CAT001 plot (track = false) or track: only the items of that UAP.
+  radreg::asterix::cat001::Record cat001(bool track) {
+    using namespace radreg::asterix;
+    cat001::Record r;
+    if (has()) r.data_source = DataSourceId{u8(), u8()};
+    cat001::TargetReportDescriptor d;  // always present: it selects the UAP
+    d.track = track;
+    d.sim = bit(); d.ssr_psr = bits(2); d.antenna_2 = bit(); d.spi = bit(); d.rab = bit();
+    if (has()) { d.tst = bit(); d.ds1_ds2 = bits(2); d.me = bit(); d.mi = bit(); }
+    r.descriptor = d;
+    if (has()) r.polar = PolarPosition{uint_(0, 65535) / 128.0, uint_(0, 65535) * (360.0 / 65536)};
+    if (has()) r.mode_3a = Mode3A{bit(), bit(), bit(), static_cast<std::uint16_t>(bits(12))};
+    if (has()) r.flight_level = FlightLevel{bit(), bit(), int_(-8192, 8191) / 4.0};
+    if (has()) r.plot_characteristics = seven_bit_list();
+    if (has()) r.truncated_time_of_day_s = uint_(0, 65535) / 128.0;
+    if (has()) r.mode_2 = Mode3A{bit(), bit(), bit(), static_cast<std::uint16_t>(bits(12))};
+    if (has()) r.doppler_speed_nm_s = int_(-128, 127) / 256.0;
+    if (has()) r.received_power_dbm = static_cast<int>(int_(-128, 127));
+    if (has()) r.mode_3a_quality = pulses();
+    if (has()) r.mode_2_quality = pulses();
+    if (has()) {
+      cat001::ModeCGray m;
+      static_cast<cat001::PulseQuality&>(m) = pulses();
+      m.not_validated = bit(); m.garbled = bit(); m.gray_code = static_cast<std::uint16_t>(bits(12));
+      r.mode_c_gray = m;
+    }
+    if (has()) r.warnings = seven_bit_list();
+    if (has()) r.x_pulse = cat001::XPulse{bit(), bit(), bit()};
+    if (track) {
+      if (has()) r.track_plot_number = static_cast<std::uint16_t>(bits(16));
+      if (has()) r.cartesian = CartesianPosition{int_(-32768, 32767) / 64.0, int_(-32768, 32767) / 64.0};
+      if (has()) r.velocity = PolarVelocity{uint_(0, 65535) / 16384.0, uint_(0, 65535) * (360.0 / 65536)};
+      if (has()) {
+        cat001::TrackStatus t;
+        t.tentative = bit(); t.ssr = bit(); t.manoeuvre = bit(); t.doubtful = bit(); t.rdp_chain_2 = bit();
+        t.ghost = bit(); t.last_report = bit();
+        r.track_status = t;
+      }
+      if (has()) r.track_quality = seven_bit_list();
+    }
+    return r;
+  }
+
+  radreg::asterix::cat002::Record cat002() {
+    using namespace radreg::asterix;
+    cat002::Record r;
+    if (has()) r.data_source = DataSourceId{u8(), u8()};
+    if (has()) r.message_type = static_cast<std::uint8_t>(uint_(1, 9));
+    if (has()) r.sector_azimuth_deg = uint_(0, 255) * (360.0 / 256);
+    if (has()) r.time_of_day_s = uint_(0, 86400 * 128 - 1) / 128.0;
+    if (has()) r.antenna_period_s = uint_(0, 65535) / 128.0;
+    if (has()) r.station_status = seven_bit_list();
+    if (has()) r.processing_mode = seven_bit_list();
+    if (has()) {
+      std::vector<cat002::PlotCount> counts(uint_(0, 4));
+      for (auto& c : counts) c = cat002::PlotCount{bit(), static_cast<std::uint8_t>(bits(5)), static_cast<std::uint16_t>(bits(10))};
+      r.plot_counts = counts;
+    }
+    if (has())
+      r.dynamic_window = cat002::PolarWindow{uint_(0, 65535) / 128.0, uint_(0, 65535) / 128.0,
+                                             uint_(0, 65535) * (360.0 / 65536), uint_(0, 65535) * (360.0 / 65536)};
+    if (has()) r.collimation_error = cat002::CollimationError{int_(-128, 127) / 128.0, int_(-128, 127) * (360.0 / 16384)};
+    if (has()) r.warnings = seven_bit_list();
+    ensure_one(r);
+    return r;
+  }
+
+  /// A CAT062 record, every value within the specification's limits.
+  radreg::asterix::cat062::Record cat062() {
+    using namespace radreg::asterix;
+    cat062::Record r;
+    if (has()) r.data_source = DataSourceId{u8(), u8()};
+    if (has()) r.service_id = u8();
+    if (has()) r.time_of_track_s = uint_(0, 86400 * 128 - 1) / 128.0;
+    if (has()) r.position = cat062::Position{int_(-16777216, 16777216) * (180.0 / 33554432),
+                                             int_(-33554432, 33554431) * (180.0 / 33554432)};
+    if (has()) r.cartesian = cat062::XY{int_(-8388608, 8388607) * 0.5, int_(-8388608, 8388607) * 0.5};
+    if (has()) r.velocity = cat062::XY{int_(-32768, 32767) * 0.25, int_(-32768, 32767) * 0.25};
+    if (has()) r.acceleration = cat062::XY{int_(-128, 127) * 0.25, int_(-128, 127) * 0.25};
+    if (has()) r.mode_3a = cat062::Mode3A{bit(), bit(), bit(), static_cast<std::uint16_t>(bits(12))};
+    if (has()) {
+      cat062::AircraftDerivedData a;
+      if (bit()) a.address = bits(24);
+      if (bit()) a.callsign = callsign();
+      if (bit()) a.magnetic_heading_deg = uint_(0, 65535) * (360.0 / 65536);
+      if (bit()) a.true_airspeed_kt = uint_(0, 2046);
+      if (bit()) a.baro_vertical_rate_ft_min = int_(-32768, 32767) * 6.25;
+      if (bit()) a.geo_vertical_rate_ft_min = int_(-32768, 32767) * 6.25;
+      if (bit()) a.track_angle_deg = uint_(0, 65535) * (360.0 / 65536);
+      if (bit()) a.ground_speed_nm_s = int_(-32768, 32767) / 16384.0;
+      r.aircraft = a;
+    }
+    if (has()) r.track_number = static_cast<std::uint16_t>(bits(16));
+    if (has()) {
+      cat062::TrackStatus t;
+      t.mon = bit(); t.spi = bit(); t.mrh = bit(); t.src = bits(3); t.cnf = bit();
+      if (has()) {
+        t.sim = bit(); t.tse = bit(); t.tsb = bit(); t.fpc = bit(); t.aff = bit(); t.stp = bit(); t.kos = bit();
+        if (has()) {
+          t.ama = bit(); t.md4 = bits(2); t.me = bit(); t.mi = bit(); t.md5 = bits(2);
+          if (has()) {
+            t.cst = bit(); t.psr = bit(); t.ssr = bit(); t.mds = bit(); t.ads = bit(); t.suc = bit(); t.aac = bit();
+            if (has()) {
+              t.sds = bits(2); t.ems = bits(3); t.pft = bit(); t.fplt = bit();
+              if (has()) { t.dupt = bit(); t.dupf = bit(); t.dupm = bit(); t.sfc = bit(); t.idd = bit(); t.iec = bit(); }
+            }
+          }
+        }
+      }
+      r.status = t;
+    }
+    if (has()) {
+      cat062::UpdateAges g;
+      for (auto* age : {&g.track_s, &g.psr_s, &g.ssr_s, &g.mode_s_s, &g.adsb_es_s, &g.adsb_vdl_s, &g.adsb_uat_s,
+                        &g.loop_s, &g.mlat_s})
+        if (bit()) *age = uint_(0, 255) / 4.0;
+      if (bit()) g.ads_c_s = uint_(0, 65535) / 4.0;
+      r.update_ages = g;
+    }
+    if (has()) r.movement = cat062::ModeOfMovement{static_cast<std::uint8_t>(bits(2)), static_cast<std::uint8_t>(bits(2)),
+                                                   static_cast<std::uint8_t>(bits(2)), bit()};
+    if (has()) r.measured_fl = int_(-60, 6000) / 4.0;
+    if (has()) r.geometric_altitude_ft = int_(-240, 24000) * 6.25;
+    if (has()) r.barometric_altitude = cat062::BarometricAltitude{bit(), int_(-60, 6000) / 4.0};
+    if (has()) r.rate_of_climb_ft_min = int_(-32768, 32767) * 6.25;
+    ensure_one(r);
+    return r;
+  }
+
   std::mt19937& rng() { return rng_; }
 
  private:
@@ -140,6 +274,14 @@ class RandomRecords {
     for (int i = 0; i < n; ++i) s += kSet[uint_(0, sizeof(kSet) - 2)];
     while (!s.empty() && s.back() == ' ') s.pop_back();  // the decoder cuts trailing spaces
     return s;
+  }
+  std::vector<std::uint8_t> seven_bit_list() {
+    std::vector<std::uint8_t> v(uint_(1, 3));
+    for (auto& x : v) x = static_cast<std::uint8_t>(bits(7));
+    return v;
+  }
+  radreg::asterix::cat001::PulseQuality pulses() {
+    return {bit(), bit(), bit(), bit(), bit(), bit(), bit(), bit(), bit(), bit(), bit(), bit()};
   }
   /// A record needs at least one item: give it a data source if it has nothing else.
   template <typename Rec>

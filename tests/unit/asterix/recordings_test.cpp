@@ -25,7 +25,7 @@ struct Tally {
 Tally tally(const std::string& name) {
   Tally t;
   std::string err;
-  const auto dgs = datagrams_of(name, &err);
+  const auto dgs = datagrams_of(name, &err);  // a bundled file's name, or a path
   EXPECT_EQ(err, "") << name;
   t.datagrams = dgs.size();
   for (const auto& d : dgs) {
@@ -186,13 +186,176 @@ TEST(Recordings, CroatiaCat034Cat048Pcap) {
   for (int sic : sics) EXPECT_TRUE(std::set<int>({11, 12, 13, 14, 201, 204, 205}).count(sic)) << sic;
 }
 
-TEST(Recordings, CroatiaCat062PcapIsSkippedAsUnsupported) {
-  const Tally t = tally(kPcap62);
+TEST(Recordings, CroatiaCat062PcapIsNotEdition1) {
+  // install/sample_data/asterix.pcap of CroatiaControlLtd/asterix (2008) is not laid out as CAT062
+  // edition 1.x: read with the 1.19 UAP (as Wireshark 4.0 reads it too), its first record has a
+  // time of track of 127426 s and a latitude of 4330 deg, and most blocks end inside an item.
+  // Every record that does decode holds a value outside the specification's limits: the data is
+  // another layout, not a decoder fault. tshark_test.cpp checks that tshark reads it the same way.
+  const auto dgs = datagrams_of(kPcap62);
+  ASSERT_EQ(dgs.size(), 100u);
+  std::size_t records = 0, flagged = 0, blocks = 0, complete = 0, errors = 0;
+  for (const auto& d : dgs) {
+    const DecodeResult r = decode(d);
+    for (const auto& b : r.blocks) {
+      EXPECT_EQ(b.category, 62);
+      ++blocks;
+      complete += b.complete;
+    }
+    errors += r.errors.size();
+    for (const auto& rec : r.records) {
+      ++records;
+      flagged += rec.out_of_limits != 0;
+    }
+  }
+  EXPECT_EQ(blocks, 100u);
+  EXPECT_EQ(records, 48u);
+  EXPECT_EQ(flagged, records);
+  EXPECT_EQ(complete + errors, blocks);  // one error stops each incomplete block
+  EXPECT_EQ(errors, 87u);
+  const DecodeResult second = decode(dgs[1]);
+  ASSERT_EQ(second.records.size(), 1u);
+  const auto& r = std::get<cat062::Record>(second.records[0].value);
+  EXPECT_EQ(r.data_source, (DataSourceId{25, 100}));
+  EXPECT_DOUBLE_EQ(*r.time_of_track_s, 127426.109375);  // as tshark shows it
+  EXPECT_NEAR(r.position->lat_deg, 4330.89073419571, 1e-9);
+  EXPECT_TRUE(second.records[0].out_of_limits & (std::uint64_t{1} << 3));  // FRN 4, I062/070
+}
+
+TEST(Recordings, CroatiaCat062Cat065Pcap) {
+  // install/sample_data/cat_062_065.pcap: two CAT062 1.x tracks and a CAT065 block (skipped).
+  // Values as the CroatiaControl decoder prints them (install/sample_output/cat_062_065_json.txt).
+  const Tally t = tally(kPcap62Cat065);
   EXPECT_TRUE(t.errors.empty()) << first_error(t);
-  EXPECT_EQ(t.datagrams, 100u);
-  EXPECT_EQ(t.blocks.at(62), 100u);
-  EXPECT_EQ(t.unsupported_blocks, 100u);
-  EXPECT_TRUE(t.records.empty());
+  EXPECT_EQ(t.records.at(62), 2u);
+  EXPECT_EQ(t.unsupported_blocks, 1u);  // CAT065
+  const auto& a = std::get<cat062::Record>(t.all[0].value);
+  EXPECT_EQ(t.all[0].out_of_limits, 0u);
+  EXPECT_EQ(a.data_source, (DataSourceId{25, 100}));
+  EXPECT_EQ(a.service_id, 1);
+  EXPECT_DOUBLE_EQ(*a.time_of_track_s, 45827.3984375);
+  EXPECT_NEAR(a.position->lat_deg, 41.1671233, 5e-8);
+  EXPECT_NEAR(a.position->lon_deg, 15.7088667, 5e-8);
+  EXPECT_EQ(a.cartesian, (cat062::XY{-29514.5, -507088.0}));
+  EXPECT_EQ(a.velocity, (cat062::XY{228.75, -47.25}));
+  EXPECT_EQ(a.acceleration, (cat062::XY{0.0, 0.0}));
+  EXPECT_EQ(a.mode_3a->code, 01275);
+  EXPECT_EQ(a.aircraft->address, 0x4CA7A8u);
+  EXPECT_EQ(a.aircraft->callsign, "RYR174C");
+  EXPECT_EQ(a.track_number, 4713);
+  EXPECT_EQ(a.status->src, 6);
+  EXPECT_TRUE(a.status->kos);
+  EXPECT_TRUE(a.status->ads);
+  EXPECT_FALSE(a.status->cst);
+  EXPECT_EQ(a.update_ages->psr_s, 5.75);
+  EXPECT_EQ(a.update_ages->ssr_s, 3.25);
+  EXPECT_EQ(a.update_ages->mode_s_s, 3.25);
+  EXPECT_FALSE(a.update_ages->adsb_es_s.has_value());
+  EXPECT_EQ(a.measured_fl, 390.0);
+  EXPECT_EQ(a.geometric_altitude_ft, 36481.25);
+  EXPECT_EQ(a.barometric_altitude, (cat062::BarometricAltitude{false, 390.0}));
+  EXPECT_EQ(a.rate_of_climb_ft_min, 0.0);
+  const auto& b = std::get<cat062::Record>(t.all[1].value);
+  EXPECT_NEAR(b.position->lat_deg, 41.4169389, 5e-8);
+  EXPECT_EQ(b.acceleration, (cat062::XY{0.0, 2.25}));
+  EXPECT_EQ(b.aircraft->callsign, "ISS2007");
+  EXPECT_EQ(b.track_number, 6831);
+  EXPECT_EQ(b.movement->trans, 1);
+  EXPECT_EQ(b.update_ages->psr_s, 8.0);
+}
+
+TEST(Recordings, CroatiaCat001TracksAsTheReferenceDecoderReadsThem) {
+  // install/sample_data/cat_001_002.pcap of CroatiaControlLtd/asterix, its ORADIS headers
+  // removed: seven CAT001 track records and a CAT002 sector message. Wireshark 4.0 reads every
+  // CAT001 record with the plot UAP, so the tracks are checked against the values that
+  // repository's decoder prints (install/sample_output/cat_001_002.txt).
+  struct Want {
+    int tn;
+    int rho, theta, gsp, hdg;  // raw: 1/128 NM, 360/2^16 deg, 2^-14 NM/s, 360/2^16 deg
+    int mode_3a;
+    double fl;
+    int tod;  // 1/128 s
+    int ssr_psr;
+  };
+  const Want want[] = {{3762, 30335, 6292, 2218, 17112, 01464, 370, 32781, 2},
+                       {3957, 25068, 6676, 1918, 46421, 07122, 340, 32788, 3},
+                       {3530, 27102, 6780, 2032, 4369, 07060, 390, 32790, 3},
+                       {3432, 23688, 7392, 2114, 20388, 00112, 310, 32802, 3},
+                       {3297, 29527, 7720, 2077, 53520, 05304, 360, 32808, 3},
+                       {3088, 20812, 8492, 1500, 58071, 02636, 150.5, 32824, 2},
+                       {3853, 14334, 8648, 1877, 53702, 02645, 360, 32827, 3}};
+  const Tally t = tally(kAst001);
+  EXPECT_TRUE(t.errors.empty()) << first_error(t);
+  ASSERT_EQ(t.records.at(1), 7u);
+  ASSERT_EQ(t.records.at(2), 1u);
+  std::size_t k = 0;
+  for (const auto& d : t.all) {
+    if (d.category == 2) {
+      const auto& m = std::get<cat002::Record>(d.value);
+      EXPECT_EQ(m.data_source, (DataSourceId{25, 201}));
+      EXPECT_EQ(m.message_type, cat002::kSectorCrossing);
+      EXPECT_EQ(m.sector_azimuth_deg, 112.5);
+      EXPECT_EQ(m.time_of_day_s, 45826.1796875);
+      continue;
+    }
+    ASSERT_LT(k, std::size(want));
+    const Want& w = want[k++];
+    EXPECT_EQ(d.uap_variation, 1);
+    const auto& r = std::get<cat001::Record>(d.value);
+    EXPECT_EQ(r.data_source, (DataSourceId{25, 201}));
+    ASSERT_TRUE(r.descriptor);
+    EXPECT_TRUE(r.descriptor->track);
+    EXPECT_EQ(r.descriptor->ssr_psr, w.ssr_psr);
+    EXPECT_EQ(r.track_plot_number, w.tn);
+    EXPECT_EQ(r.polar, (PolarPosition{w.rho / 128.0, w.theta * 360.0 / 65536}));
+    EXPECT_EQ(r.velocity, (PolarVelocity{w.gsp / 16384.0, w.hdg * 360.0 / 65536}));
+    EXPECT_EQ(r.mode_3a, (Mode3A{false, false, false, static_cast<std::uint16_t>(w.mode_3a)}));
+    EXPECT_EQ(r.flight_level, (FlightLevel{false, false, w.fl}));
+    EXPECT_EQ(r.truncated_time_of_day_s, w.tod / 128.0);
+    EXPECT_EQ(r.track_status, (cat001::TrackStatus{false, true, false, false, false, false, false}));
+    EXPECT_EQ(r.track_quality, (std::vector<std::uint8_t>{7}));
+  }
+  EXPECT_EQ(k, std::size(want));
+}
+
+namespace {
+/// The Spanish CAT001/CAT002 recording (one radar, SAC 20 / SIC 130; plots and north markers):
+/// what every record holds.
+void check_spain_cat001(const std::string& path, std::size_t blocks1, std::size_t plots, std::size_t markers) {
+  const Tally t = tally(path);
+  EXPECT_TRUE(t.errors.empty()) << first_error(t);
+  EXPECT_EQ(t.blocks.at(1), blocks1);
+  EXPECT_EQ(t.blocks.at(2), markers);
+  EXPECT_EQ(t.blocks.size(), 2u);
+  EXPECT_EQ(t.records.at(1), plots);
+  EXPECT_EQ(t.records.at(2), markers);
+  for (const auto& d : t.all) {
+    EXPECT_EQ(d.out_of_limits, 0u);
+    if (const auto* p = std::get_if<cat001::Record>(&d.value)) {
+      EXPECT_EQ(d.uap_variation, 0);
+      EXPECT_EQ(p->data_source, (DataSourceId{20, 130}));
+      ASSERT_TRUE(p->descriptor && p->polar && p->truncated_time_of_day_s);
+      EXPECT_FALSE(p->descriptor->track);
+      EXPECT_FALSE(p->track_plot_number.has_value());
+      EXPECT_LT(*p->truncated_time_of_day_s, 512.0);
+    } else {
+      const auto& m = std::get<cat002::Record>(d.value);
+      EXPECT_EQ(m.data_source, (DataSourceId{20, 130}));
+      EXPECT_EQ(m.message_type, cat002::kNorthMarker);
+      ASSERT_TRUE(m.time_of_day_s);
+    }
+  }
+}
+}  // namespace
+
+TEST(Recordings, SpainCat001Cat002Slice) {
+  // The first 4833 blocks of the 48-minute recording (see tests/data/asterix/README.md).
+  check_spain_cat001(data_path(kGpsCat001), 4697, 5255, 136);
+}
+
+TEST(Recordings, SpainCat001Cat002FullRecording) {
+  if (!shared_available(kShared48min)) GTEST_SKIP() << shared_path(kShared48min) << " not present";
+  check_spain_cat001(shared_path(kShared48min), 27929, 30651, 716);
 }
 
 TEST(Recordings, CroatiaCat021WithReservedExpansion) {

@@ -63,6 +63,17 @@ TEST(RoundTrip, Cat021RandomRecordsExact) {
 TEST(RoundTrip, Cat034RandomRecordsExact) {
   random_round_trip<cat034::Record>([](RandomRecords& r) { return r.cat034(); }, 34);
 }
+TEST(RoundTrip, Cat001RandomPlotsAndTracksExact) {
+  // plots and tracks alternate within a block: each record's I020 TYP picks its UAP
+  std::size_t n = 0;
+  random_round_trip<cat001::Record>([&n](RandomRecords& r) { return r.cat001(n++ % 2 == 1); }, 1);
+}
+TEST(RoundTrip, Cat002RandomRecordsExact) {
+  random_round_trip<cat002::Record>([](RandomRecords& r) { return r.cat002(); }, 2);
+}
+TEST(RoundTrip, Cat062RandomRecordsExact) {
+  random_round_trip<cat062::Record>([](RandomRecords& r) { return r.cat062(); }, 62);
+}
 
 TEST(RoundTrip, Cat048KnownBytes) {
   cat048::Record r;
@@ -156,7 +167,7 @@ TEST(RoundTrip, CallsignCharacters) {
 
 TEST(RoundTrip, RealRecordingsReencode) {
   std::size_t n = 0, byte_identical = 0;
-  for (const char* name : {kGps79, kGps6s, kPcap48, kAst21}) {
+  for (const char* name : {kGps79, kGps6s, kPcap48, kAst21, kGpsCat001, kAst001, kPcap62Cat065}) {
     for (const auto& dg : datagrams_of(name)) {
       const DecodeResult r = decode(dg);
       ASSERT_TRUE(r.ok());
@@ -179,7 +190,10 @@ TEST(RoundTrip, RealRecordingsReencode) {
       }
     }
   }
-  EXPECT_EQ(n, 1830u + 951u + 775u + 162u + 2u);
+  // 79-minute file: 1830 CAT048 + 951 CAT034; 6-second file: 770 CAT048, 5 CAT034, 1534 CAT001
+  // (1240 plots, 294 tracks), 66 CAT002; Croatia: 162 CAT048/CAT034, 2 CAT021; the CAT001/CAT002
+  // slice: 5255 CAT001 plots, 136 CAT002; Croatia CAT001/CAT002: 7 tracks + 1; Croatia CAT062: 2.
+  EXPECT_EQ(n, 1830u + 951u + 775u + 1534u + 66u + 162u + 2u + 5255u + 136u + 7u + 1u + 2u);
   // Records made only of decoded items in minimal form come back byte for byte (the CAT034 ones
   // of the 79-minute file, for instance, carry I050 which is skipped, so they do not).
   EXPECT_GT(byte_identical, 0u);

@@ -26,21 +26,35 @@ inline std::vector<std::uint8_t> read_file(const std::string& path) {
 inline const char* kGps79 = "spain_sac20_sic4_cat048_cat034_79min.gps";
 inline const char* kGps6s = "spain_sac20_multiradar_6s.gps";
 inline const char* kPcap48 = "croatiacontrol_cat034_048.pcap";
-inline const char* kPcap62 = "croatiacontrol_cat062.pcap";
+inline const char* kPcap62 = "croatiacontrol_cat062.pcap";  // not CAT062 edition 1.x
 inline const char* kAst21 = "croatiacontrol_cat021_re.ast";
+inline const char* kGpsCat001 = "spain_sac20_cat001_cat002_9min.gps";  // slice of the 48-minute file
+inline const char* kAst001 = "croatiacontrol_cat001_002.ast";  // ORADIS headers removed
+/// CAT062 edition 1.x (kPcap62 is not: see recordings_test.cpp) and CAT065.
+inline const char* kPcap62Cat065 = "croatiacontrol_cat062_065.pcap";
+
+/// The shared reference recordings (../shared/data/asterix), when present next to the checkout.
+inline std::string shared_path(const std::string& name) {
+  return std::string(RADREG_SHARED) + "/data/asterix/" + name;
+}
+inline bool shared_available(const std::string& name) {
+  return std::ifstream(shared_path(name), std::ios::binary).good();
+}
+inline const char* kShared48min = "spain_sac20_cat001_cat002_48min.gps";
 
 /// A recording split into "datagrams": one UDP payload each for .pcap, one data block each for
 /// .gps and .ast.
 inline std::vector<std::vector<std::uint8_t>> datagrams_of(const std::string& name,
                                                            std::string* error = nullptr) {
   using namespace radreg::asterix;
-  const auto file = read_file(data_path(name));
+  const std::string path = name.find('/') == std::string::npos ? data_path(name) : name;
+  const auto file = read_file(path);
   std::vector<std::vector<std::uint8_t>> out;
   auto fail = [&](const std::string& e) {
     if (error) *error = e;
   };
   if (file.empty()) {
-    fail("cannot read " + data_path(name));
+    fail("cannot read " + path);
     return out;
   }
   if (name.ends_with(".pcap")) {
