@@ -5,7 +5,11 @@
 #include <cmath>
 #include <limits>
 
+#include <map>
+
 #include "asterix/encoder.hpp"
+#include "asterix/passthrough.hpp"
+#include "asterix/record_codec.hpp"
 #include "random_records.hpp"
 #include "test_util.hpp"
 
@@ -279,4 +283,200 @@ TEST(Wire, SignExtendAllWidths) {
   const auto& p = *std::get<cat021::Record>(r.records[0].value).position_hr;
   EXPECT_DOUBLE_EQ(p.lat_deg, -360.0);  // -2^31 x 180 / 2^30: the most negative raw value
   EXPECT_DOUBLE_EQ(p.lon_deg, -180.0 / 1073741824);
+}
+
+namespace {
+
+/// Where each item of a record lies (offset, length within the record), by FRN.
+std::map<int, std::pair<std::size_t, std::size_t>> item_extents(int category, std::span<const std::uint8_t> record) {
+  std::map<int, std::pair<std::size_t, std::size_t>> out;
+  const detail::Uap* uap = detail::uap_for(category);
+  cat048::Record scratch;  // the only category used here
+  EXPECT_EQ(category, 48);
+  void* rec = &scratch;
+  std::size_t pos = 0;
+  detail::RecordResult res;
+  DecodeError err;
+  detail::ItemExtents ext;
+  EXPECT_TRUE(detail::decode_record(*uap, record, pos, 0, rec, res, err, &ext)) << err.to_string();
+  for (int frn = 1; frn <= 64; ++frn)
+    if ((res.items >> (frn - 1)) & 1) out[frn] = {ext.offset[frn - 1], ext.length[frn - 1]};
+  return out;
+}
+
+}  // namespace
+
+TEST(PassThrough, EveryRecordOfTheRecordingsComesBackOctetForOctet) {
+  // reemit with an empty replacement is the identity, for every category and item (decoded or
+  // not: I250 BDS registers, I030, SP, CAT001 RFS-free tracks, CAT062 I295/I340, ...)
+  std::size_t n = 0;
+  for (const char* name : {kGps79, kGps6s, kPcap48, kAst21, kGpsCat001, kAst001, kPcap62Cat065}) {
+    for (const auto& dg : datagrams_of(name)) {
+      const DecodeResult r = decode(dg);
+      for (const auto& d : r.records) {
+        const RawRecord raw = raw_record(dg, d);
+        ASSERT_EQ(raw.octets.size(), d.length);
+        std::vector<std::uint8_t> out;
+        std::optional<EncodeError> e;
+        std::visit([&](const auto& rec) { e = reemit(raw.view(), std::decay_t<decltype(rec)>{}, out); }, d.value);
+        ASSERT_FALSE(e) << name << ": " << e->to_string();
+        EXPECT_EQ(out, raw.octets) << name << " record at " << d.offset;
+        ++n;
+      }
+    }
+  }
+  EXPECT_GT(n, 10000u);
+}
+
+TEST(PassThrough, CorrectedCat048PlotReplacesI040AndSetsI161I220I240Only) {
+  // Every CAT048 record of the recordings, corrected: decoding the output gives the corrected
+  // values, and every other item is the original's, octet for octet.
+  std::size_t n = 0, other_items = 0, added = 0;
+  for (const char* name : {kGps79, kGps6s, kPcap48}) {
+    for (const auto& dg : datagrams_of(name)) {
+      const DecodeResult r = decode(dg);
+      for (const auto& d : r.records) {
+        if (d.category != 48) continue;
+        const auto original = record_octets(dg, d);
+        const auto& in = std::get<cat048::Record>(d.value);
+        cat048::PlotCorrection c;
+        c.polar = PolarPosition{12.5 + static_cast<double>(n % 200), std::fmod(0.3 * static_cast<double>(n), 360.0)};
+        c.track_number = static_cast<std::uint16_t>(n % 4096);
+        if (n % 2) c.aircraft_address = 0xABC000u + static_cast<Icao24>(n % 4096);
+        if (n % 3 == 0) c.aircraft_id = "RR" + std::to_string(n % 1000);
+        std::vector<std::uint8_t> out;
+        ASSERT_FALSE(encode_corrected_plot(original, c, out));
+        std::vector<std::uint8_t> block = {48, static_cast<std::uint8_t>((out.size() + 3) >> 8),
+                                           static_cast<std::uint8_t>(out.size() + 3)};
+        block.insert(block.end(), out.begin(), out.end());
+        const DecodeResult back = decode(block);
+        ASSERT_TRUE(back.ok()) << back.errors[0].to_string();
+        ASSERT_EQ(back.records.size(), 1u);
+        const auto& got = std::get<cat048::Record>(back.records[0].value);
+        EXPECT_NEAR(got.polar->rho_nm, c.polar.rho_nm, 0.5 / 256);
+        EXPECT_NEAR(got.polar->theta_deg, c.polar.theta_deg, 0.5 * 360 / 65536);
+        EXPECT_EQ(got.track_number, c.track_number);
+        EXPECT_EQ(got.aircraft_address, c.aircraft_address ? c.aircraft_address : in.aircraft_address);
+        EXPECT_EQ(got.aircraft_id, c.aircraft_id ? c.aircraft_id : in.aircraft_id);
+        added += !in.track_number + (c.aircraft_address && !in.aircraft_address);
+        // the other items: same FRNs, same octets
+        const auto a = item_extents(48, original);
+        const auto b = item_extents(48, out);
+        for (const auto& [frn, ext] : a) {
+          if (frn == 4 || frn == 8 || frn == 9 || frn == 11) continue;
+          ASSERT_TRUE(b.count(frn)) << "FRN " << frn << " lost";
+          EXPECT_TRUE(std::equal(original.begin() + static_cast<long>(ext.first),
+                                 original.begin() + static_cast<long>(ext.first + ext.second),
+                                 out.begin() + static_cast<long>(b.at(frn).first)))
+              << "FRN " << frn << " changed";
+          EXPECT_EQ(ext.second, b.at(frn).second);
+          ++other_items;
+        }
+        for (const auto& [frn, ext] : b) {
+          if (frn != 4 && frn != 8 && frn != 9 && frn != 11) {
+            EXPECT_TRUE(a.count(frn)) << "FRN " << frn << " added";
+          }
+        }
+        ++n;
+      }
+    }
+  }
+  EXPECT_EQ(n, 1830u + 770u + 128u);
+  EXPECT_GT(other_items, 20000u);
+  EXPECT_GT(added, 0u);  // records without I161 / I220 got them
+}
+
+TEST(PassThrough, ReplacingItemsAndErrors) {
+  // A CAT034 north marker re-emitted with a new time of day and an added antenna period.
+  const std::vector<std::uint8_t> marker = {0xE0, 20, 4, 1, 0x3A, 0xA0, 0xAE};  // I010 I000 I030
+  cat034::Record t;
+  t.time_of_day_s = 100.0;
+  t.antenna_period_s = 4.0;
+  std::vector<std::uint8_t> out = {0xEE};
+  ASSERT_FALSE(reemit(marker, t, out));
+  EXPECT_EQ(out, (std::vector<std::uint8_t>{0xEE, 0xE8, 20, 4, 1, 0x00, 0x32, 0x00, 0x02, 0x00}));
+  // Errors append nothing: not one record, trailing octets, a value that cannot be encoded.
+  out = {0xEE};
+  EXPECT_TRUE(reemit(std::vector<std::uint8_t>{0x00}, cat034::Record{}, out));
+  std::vector<std::uint8_t> two = marker;
+  two.push_back(0x40);
+  two.push_back(2);
+  EXPECT_TRUE(reemit(two, cat034::Record{}, out));
+  t.time_of_day_s = -1.0;
+  const auto e = reemit(marker, t, out);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->item, "I034/030");
+  EXPECT_EQ(out, std::vector<std::uint8_t>{0xEE});
+  // CAT001: the replacement may not turn a plot into a track, nor add an item of the track UAP.
+  const std::vector<std::uint8_t> plot = {0xE0, 20, 130, 0x20, 0x0A, 0x90, 0x80, 0x00};  // I010 I020 I040
+  cat001::Record as_track;
+  as_track.descriptor = cat001::TargetReportDescriptor{};
+  as_track.descriptor->track = true;
+  EXPECT_TRUE(reemit(plot, as_track, out));
+  cat001::Record numbered;
+  numbered.track_plot_number = 7;
+  const auto e2 = reemit(plot, numbered, out);
+  ASSERT_TRUE(e2);
+  EXPECT_EQ(e2->item, "I001/161");
+  EXPECT_EQ(out, std::vector<std::uint8_t>{0xEE});
+  cat001::Record moved;
+  moved.polar = PolarPosition{10.0, 90.0};
+  ASSERT_FALSE(reemit(plot, moved, out));
+  EXPECT_EQ(out, (std::vector<std::uint8_t>{0xEE, 0xE0, 20, 130, 0x20, 0x05, 0x00, 0x40, 0x00}));
+}
+
+TEST(RoundTrip, Cat001RecordsChooseTheirUap) {
+  cat001::Record r;
+  r.data_source = DataSourceId{20, 130};
+  r.descriptor = cat001::TargetReportDescriptor{};
+  r.track_plot_number = 42;  // only in the track UAP
+  std::vector<std::uint8_t> out;
+  auto e = encode_record(r, out);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->item, "I001/161");
+  EXPECT_TRUE(out.empty());
+  r.descriptor->track = true;
+  ASSERT_FALSE(encode_record(r, out));
+  EXPECT_EQ(out, (std::vector<std::uint8_t>{0xE0, 20, 130, 0x80, 0x00, 42}));  // FRN 1 2 3 = I010 I020 I161
+  cat001::Record no_descriptor;
+  no_descriptor.polar = PolarPosition{1.0, 0.0};
+  e = encode_record(no_descriptor, out);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->item, "I001/020");
+}
+
+TEST(RoundTrip, EncoderRefusesValuesOutsideTheSpecificationLimits) {
+  cat021::Record a;
+  a.geometric_height_ft = 150000.0;  // I021/140 is [-1500, 150000) ft
+  std::vector<std::uint8_t> out;
+  auto e = encode_record(a, out);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->item, "I021/140");
+  EXPECT_NE(e->message.find("150000"), std::string::npos) << e->message;
+  a.geometric_height_ft = 149993.75;
+  EXPECT_FALSE(encode_record(a, out));
+  cat062::Record t;
+  t.position = cat062::Position{90.5, 0.0};
+  e = encode_record(t, out);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->item, "I062/105");
+  t.position = cat062::Position{45.0, 180.0};  // longitude [-180, 180)
+  EXPECT_TRUE(encode_record(t, out));
+  t.position = cat062::Position{45.0, -180.0};
+  EXPECT_FALSE(encode_record(t, out));
+  cat048::Record r;
+  r.time_of_day_s = 86400.0;  // a day has no such second
+  e = encode_record(r, out);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->item, "I048/140");
+}
+
+TEST(RoundTrip, Cat062ComposedTrackNumberExtent) {
+  // I062/510 (FRN 26) is an FX chain of 3-octet parts; radreg skips it by that extent.
+  const std::vector<std::uint8_t> b = {62, 0, 15, 0x81, 0x01, 0x01, 0x08, 25, 100, 0x12, 0x34, 0x57, 0x65, 0x43, 0x20};
+  const DecodeResult r = decode(b);
+  ASSERT_TRUE(r.ok()) << r.errors[0].to_string();
+  ASSERT_EQ(r.records.size(), 1u);
+  EXPECT_EQ(r.records[0].items, (std::uint64_t{1} << 0) | (std::uint64_t{1} << 25));
+  EXPECT_EQ(r.records[0].length, 12u);
 }
