@@ -72,7 +72,7 @@ using cat001::Record;
 constexpr UapItem kPlotItems[] = {
     // FRN 1-7
     fixed<&Record::data_source, kDataSource>("I001/010", 2), extended<&Record::descriptor, k020>("I001/020"),
-    fixed<&Record::polar, kPolarPosition<1.0 / 128.0>>("I001/040", 4),
+    fixed<&Record::polar, kPolarPosition<kNm128>>("I001/040", 4),
     fixed<&Record::mode_3a, kModeCode<kMODE3A>>("I001/070", 2),
     fixed<&Record::flight_level, kFlightLevel<kHGT>>("I001/090", 2),
     fx_list<&Record::plot_characteristics, kSevenBits<kIND>>("I001/130"),
@@ -92,7 +92,7 @@ constexpr UapItem kTrackItems[] = {
     kPlotItems[0], kPlotItems[1],  // I010, I020: the same in both UAPs
     fixed<&Record::track_plot_number, kTwoOctets>("I001/161", 2),
     kPlotItems[2],  // I040
-    fixed<&Record::cartesian, kCartesian16<1.0 / 64.0>>("I001/042", 4),
+    fixed<&Record::cartesian, kCartesian16<kNm64>>("I001/042", 4),
     fixed<&Record::velocity, kPolarVelocity>("I001/200", 4),
     kPlotItems[3], kPlotItems[4], kPlotItems[6], kPlotItems[5],  // I070, I090, I141, I130
     kPlotItems[9], kPlotItems[8],                                // I131, I120

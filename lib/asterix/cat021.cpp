@@ -20,8 +20,10 @@ constexpr Element<TRD> k040[] = {
     flag<TRD>("CPR", 20, &TRD::cpr), flag<TRD>("LDPJ", 21, &TRD::ldpj), flag<TRD>("RCF", 22, &TRD::rcf)};
 
 // I021/130 and I021/131 positions in WGS-84: latitude [-90, 90], longitude [-180, 180).
+constexpr double kLat23 = 180.0 / 8388608.0;     // 180 / 2^23 deg
+constexpr double kLat30 = 180.0 / 1073741824.0;  // 180 / 2^30 deg
 using Pos = cat021::Position;
-template <int Bits, double Lsb>
+template <int Bits, const double& Lsb>
 constexpr Element<Pos> kPosition[] = {
     quantity<Pos>("LAT", 0, Bits, Coding::kSigned, Lsb, "deg", &Pos::lat_deg, within(-90.0, 90.0)),
     quantity<Pos>("LON", Bits, Bits, Coding::kSigned, Lsb, "deg", &Pos::lon_deg, within_open(-180.0, 180.0))};
@@ -64,8 +66,8 @@ constexpr UapItem kItems[] = {
     fixed<&Record::data_source, kDataSource>("I021/010", 2), extended<&Record::descriptor, k040>("I021/040"),
     skipped("I021/161", Rule::kFixed, 2), skipped("I021/015", Rule::kFixed, 1),
     fixed<&Record::toa_position_s, kTimeOfDay>("I021/071", 3),
-    fixed<&Record::position, kPosition<24, 180.0 / 8388608.0>>("I021/130", 6),
-    fixed<&Record::position_hr, kPosition<32, 180.0 / 1073741824.0>>("I021/131", 8),
+    fixed<&Record::position, kPosition<24, kLat23>>("I021/130", 6),
+    fixed<&Record::position_hr, kPosition<32, kLat30>>("I021/131", 8),
     // FRN 8-14
     skipped("I021/072", Rule::kFixed, 3), skipped("I021/150", Rule::kFixed, 2), skipped("I021/151", Rule::kFixed, 2),
     fixed<&Record::target_address, kAddress>("I021/080", 3), fixed<&Record::tomr_position_s, kTimeOfDay>("I021/073", 3),

@@ -55,13 +55,13 @@ using cat048::Record;
 constexpr UapItem kItems[] = {
     // FRN 1-7
     fixed<&Record::data_source, kDataSource>("I048/010", 2), fixed<&Record::time_of_day_s, kTimeOfDay>("I048/140", 3),
-    extended<&Record::descriptor, k020>("I048/020"), fixed<&Record::polar, kPolarPosition<1.0 / 256.0>>("I048/040", 4),
+    extended<&Record::descriptor, k020>("I048/020"), fixed<&Record::polar, kPolarPosition<kNm256>>("I048/040", 4),
     fixed<&Record::mode_3a, kModeCode<kMODE3A>>("I048/070", 2),
     fixed<&Record::flight_level, kFlightLevel<kFL>>("I048/090", 2), compound<&Record::plot, k130>("I048/130"),
     // FRN 8-14
     fixed<&Record::aircraft_address, kAddress>("I048/220", 3), chars<&Record::aircraft_id>("I048/240"),
     skipped("I048/250", Rule::kRepetitive, 8), fixed<&Record::track_number, k161>("I048/161", 2),
-    fixed<&Record::cartesian, kCartesian16<1.0 / 128.0>>("I048/042", 4),
+    fixed<&Record::cartesian, kCartesian16<kNm128>>("I048/042", 4),
     fixed<&Record::velocity, kPolarVelocity>("I048/200", 4), extended<&Record::track_status, k170>("I048/170"),
     // FRN 15-21
     skipped("I048/210", Rule::kFixed, 4), skipped("I048/030", Rule::kExtended), skipped("I048/080", Rule::kFixed, 2),

@@ -19,8 +19,9 @@ constexpr Element<Pos> k105[] = {
 // bits, 1/4 m/s^2): two's complement components of a Cartesian vector.
 inline constexpr char kX[] = "X", kY[] = "Y", kVX[] = "VX", kVY[] = "VY", kAX[] = "AX", kAY[] = "AY";
 inline constexpr char kM[] = "m", kMps[] = "m/s", kMps2[] = "m/s2";
+constexpr double kHalfMetre = 0.5;
 using XY = cat062::XY;
-template <const char* X, const char* Y, int Bits, double Lsb, const char* Unit>
+template <const char* X, const char* Y, int Bits, const double& Lsb, const char* Unit>
 constexpr Element<XY> kVector[] = {quantity<XY>(X, 0, Bits, Coding::kSigned, Lsb, Unit, &XY::x),
                                    quantity<XY>(Y, Bits, Bits, Coding::kSigned, Lsb, Unit, &XY::y)};
 using M3A = cat062::Mode3A;
@@ -108,7 +109,7 @@ constexpr UapItem kItems[] = {
     // FRN 1-7
     fixed<&Record::data_source, kDataSource>("I062/010", 2), spare_frn(),
     fixed<&Record::service_id, kOctet>("I062/015", 1), fixed<&Record::time_of_track_s, kTimeOfDay>("I062/070", 3),
-    fixed<&Record::position, k105>("I062/105", 8), fixed<&Record::cartesian, kVector<kX, kY, 24, 0.5, kM>>("I062/100", 6),
+    fixed<&Record::position, k105>("I062/105", 8), fixed<&Record::cartesian, kVector<kX, kY, 24, kHalfMetre, kM>>("I062/100", 6),
     fixed<&Record::velocity, kVector<kVX, kVY, 16, kQuarter, kMps>>("I062/185", 4),
     // FRN 8-14
     fixed<&Record::acceleration, kVector<kAX, kAY, 8, kQuarter, kMps2>>("I062/210", 2),

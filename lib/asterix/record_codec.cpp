@@ -79,8 +79,19 @@ const Uap* encoding_uap(const Uap& root, const void* record, std::optional<Encod
   if (!root.select) return &root;
   const Uap* u = root.select(record);
   if (!u) {
-    err = EncodeError{root.items[root.select_after - 1].spec.name, root.select_failure};
-    return nullptr;
+    // Without the selecting item, only the items common to every variation can be written (as
+    // the decoder reads such a record, with the first variation).
+    const std::span<const UapItem> common = root.items.first(static_cast<std::size_t>(root.select_after));
+    for (const Uap* v : root.variations) {
+      for (const UapItem& i : v->items) {
+        const bool is_common = std::any_of(common.begin(), common.end(), [&](const UapItem& c) { return c.codec == i.codec; });
+        if (i.codec && !is_common && i.codec->present(record)) {
+          err = EncodeError{root.items[root.select_after - 1].spec.name, root.select_failure};
+          return nullptr;
+        }
+      }
+    }
+    return &root;
   }
   err = foreign_item(root, *u, record);
   return err ? nullptr : u;
@@ -141,6 +152,7 @@ bool decode_record(const Uap& root, Bytes data, std::size_t& pos, std::size_t ab
     if ((o & 1) == 0) break;
   }
   if (bits == 0) return fail(start, "FSPEC", "empty FSPEC (no item announced)");
+  if (extents) extents->fspec_length = static_cast<std::uint16_t>(pos - start);
 
   // Items, in FRN order; a UAP with variations is chosen once its common items are decoded.
   const Uap* uap = &root;
@@ -232,7 +244,8 @@ std::optional<EncodeError> reemit_record(const Uap& root, Bytes original, void* 
     }
     bits |= bit;
   }
-  append_fspec(bits, out);
+  if (bits == got.items) out.insert(out.end(), original.begin(), original.begin() + ext.fspec_length);
+  else append_fspec(bits, out);
   out.insert(out.end(), body.begin(), body.end());
   return std::nullopt;
 }

@@ -21,6 +21,7 @@ namespace radreg::asterix::detail {
 struct ItemExtents {
   std::array<std::uint16_t, 64> offset{};  ///< of FRN frn at [frn - 1], when present
   std::array<std::uint16_t, 64> length{};
+  std::uint16_t fspec_length = 0;  ///< octets of the FSPEC (it may be longer than needed)
 };
 
 struct RecordResult {
@@ -43,7 +44,8 @@ std::optional<EncodeError> encode_record(const Uap& uap, const void* record, std
 
 /// Append `original` (exactly one record, FSPEC and items, as received) with the items present
 /// in `replace` encoded from it (replacing or adding them) and every other item copied octet
-/// for octet. `scratch`: a value-initialised Record of the category, to decode `original` into.
+/// for octet. The FSPEC is the original's when the set of items is unchanged, else rebuilt
+/// (minimal). `scratch`: a value-initialised Record of the category, to decode `original` into.
 std::optional<EncodeError> reemit_record(const Uap& uap, wire::Bytes original, void* scratch,
                                          const void* replace, std::vector<std::uint8_t>& out);
 

@@ -15,6 +15,9 @@ inline constexpr double kTime128 = 1.0 / 128.0;      ///< time of day and period
 inline constexpr double kQuarter = 0.25;             ///< FL, m/s, s of the 1/4 LSBs
 inline constexpr double kSpeed14 = 1.0 / 16384.0;    ///< ground speed, NM/s
 inline constexpr double kFeet25Quarter = 6.25;       ///< heights and vertical rates, ft (ft/min)
+inline constexpr double kNm256 = 1.0 / 256.0;        ///< NM (I048/040 range)
+inline constexpr double kNm128 = 1.0 / 128.0;        ///< NM (I001/040 range, I048/042 x, y)
+inline constexpr double kNm64 = 1.0 / 64.0;          ///< NM (I001/042 x, y)
 
 /// I010 Data Source Identifier (every category).
 inline constexpr Element<DataSourceId> kDataSource[] = {
@@ -83,13 +86,13 @@ inline constexpr Element<PolarVelocity> kPolarVelocity[] = {
 
 /// Polar position: 16-bit slant range of `RhoLsb` NM (I048/040: 1/256, below 256 NM; I001/040:
 /// 1/128, up to 512 NM: the specifications' limits are what the bits hold) and 16-bit azimuth.
-template <double RhoLsb>
+template <const double& RhoLsb>
 inline constexpr Element<PolarPosition> kPolarPosition[] = {
     quantity<PolarPosition>("RHO", 0, 16, Coding::kUnsigned, RhoLsb, "NM", &PolarPosition::rho_nm),
     quantity<PolarPosition>("THETA", 16, 16, Coding::kCyclic, kAngle16, "deg", &PolarPosition::theta_deg)};
 
 /// Cartesian position, two 16-bit two's complement components of `lsb` NM (I048/042, I001/042).
-template <double Lsb>
+template <const double& Lsb>
 inline constexpr Element<CartesianPosition> kCartesian16[] = {
     quantity<CartesianPosition>("X", 0, 16, Coding::kSigned, Lsb, "NM", &CartesianPosition::x_nm),
     quantity<CartesianPosition>("Y", 16, 16, Coding::kSigned, Lsb, "NM", &CartesianPosition::y_nm)};

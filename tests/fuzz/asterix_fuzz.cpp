@@ -3,7 +3,12 @@
 // invariants and aborts when one fails:
 //   * every record, block and error offset lies inside the input;
 //   * every decoded record re-encodes, and decoding that encoding gives the same value back
-//     (a record made only of items the library skips has no value and must be refused).
+//     (a record made only of items the library skips has no value and must be refused; a
+//     record with a value outside the specification's limits must be refused, naming one of
+//     the items flagged);
+//   * re-emitting a decoded record with nothing replaced (passthrough.hpp) gives its octets
+//     back unchanged.
+// Every category: CAT001 (plot and track UAPs), CAT002, CAT021, CAT034, CAT048, CAT062.
 // Built and run by tests/fuzz/run-fuzz.sh.
 #include <cstddef>
 #include <cstdint>
@@ -16,6 +21,7 @@
 
 #include "asterix/decoder.hpp"
 #include "asterix/encoder.hpp"
+#include "asterix/passthrough.hpp"
 #include "asterix/recording.hpp"
 
 using namespace radreg::asterix;
@@ -25,6 +31,25 @@ namespace {
 [[noreturn]] void fail(const char* what) {
   std::fprintf(stderr, "asterix_fuzz invariant violated: %s\n", what);
   std::abort();
+}
+
+bool names_a_flagged_item(const DecodedRecord& d, const EncodeError& e) {
+  for (int frn = 1; frn <= 64; ++frn) {
+    if (!((d.out_of_limits >> (frn - 1)) & 1)) continue;
+    const char* n = uap_item_name(d.category, frn, d.uap_variation);
+    if (n && e.item == n) return true;
+  }
+  return false;
+}
+
+void check_pass_through(std::span<const std::uint8_t> bytes, const DecodedRecord& d) {
+  const auto original = record_octets(bytes, d);
+  if (original.size() != d.length) fail("record octets outside the input");
+  std::vector<std::uint8_t> out;
+  std::optional<EncodeError> e;
+  std::visit([&](const auto& rec) { e = reemit(original, std::decay_t<decltype(rec)>{}, out); }, d.value);
+  if (e) fail("a decoded record cannot be passed through");
+  if (!std::equal(out.begin(), out.end(), original.begin(), original.end())) fail("pass-through changed the record");
 }
 
 void check_round_trip(const DecodedRecord& d) {
@@ -39,6 +64,10 @@ void check_round_trip(const DecodedRecord& d) {
       d.value);
   if (empty) {
     if (!e || enc.size() != 3) fail("an empty record was encoded");
+    return;
+  }
+  if (d.out_of_limits) {
+    if (!e || !names_a_flagged_item(d, *e)) fail("a value outside its limits was encoded");
     return;
   }
   if (e) fail("a decoded record does not re-encode");
@@ -63,6 +92,7 @@ void decode_and_check(std::span<const std::uint8_t> bytes) {
     if (d.offset + d.length > bytes.size()) fail("record outside the input");
     if (d.items == 0) fail("record without items");
     check_round_trip(d);
+    check_pass_through(bytes, d);
   }
 }
 

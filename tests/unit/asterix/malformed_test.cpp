@@ -6,6 +6,7 @@
 #include <random>
 
 #include "asterix/encoder.hpp"
+#include "asterix/passthrough.hpp"
 #include "test_util.hpp"
 
 using namespace radreg;
@@ -337,4 +338,24 @@ TEST(Malformed, ValuesOutsideTheLimitsAreFlaggedNotDropped) {
   ASSERT_TRUE(r62.ok());
   EXPECT_EQ(r62.records[0].out_of_limits, std::uint64_t{1} << 4);  // FRN 5
   EXPECT_NEAR(std::get<cat062::Record>(r62.records[0].value).position->lat_deg, 91.0, 1e-5);
+}
+
+TEST(Malformed, FuzzerRegressions) {
+  // A CAT001 record of only I010 decodes (with the plot UAP) and re-encodes the same way.
+  const DecodeResult r = dec(block(1, cat(fspec({1}), {20, 130})));
+  ASSERT_TRUE(r.ok());
+  Bytes out;
+  ASSERT_FALSE(encode_record(std::get<cat001::Record>(r.records[0].value), out));
+  EXPECT_EQ(out, cat(fspec({1}), {20, 130}));
+  // A record whose FSPEC is longer than it needs (trailing octets with no item): passed through
+  // as received, FSPEC included; re-encoded with the minimal FSPEC.
+  const Bytes loose = {0xC1, 0x01, 0x00, 25, 11, 0x35, 0x6D, 0x4D};  // FRN 1, 2 in three octets
+  const DecodeResult q = dec(block(48, loose));
+  ASSERT_TRUE(q.ok()) << q.errors[0].to_string();
+  out.clear();
+  ASSERT_FALSE(reemit(loose, cat048::Record{}, out));
+  EXPECT_EQ(out, loose);
+  out.clear();
+  ASSERT_FALSE(encode_record(std::get<cat048::Record>(q.records[0].value), out));
+  EXPECT_EQ(out, (Bytes{0xC0, 25, 11, 0x35, 0x6D, 0x4D}));
 }

@@ -271,3 +271,50 @@ TEST(TimeOfDay, ResolvesNearestDayAcrossMidnight) {
   }
   EXPECT_TRUE(std::isnan(resolve_time_of_day(std::nan(""), midnight)));
 }
+
+TEST(TimeOfDay, ResolvesTruncatedTimeOfDayAgainstAReference) {
+  const Time midnight = 1462406400.0;  // 2016-05-05 00:00:00 UTC
+  // I001/141 = time of day mod 512 s. 66431.6640625 s of the day = 129 x 512 + 383.6640625.
+  EXPECT_DOUBLE_EQ(resolve_truncated_time_of_day(383.578125, midnight + 66431.6640625), midnight + 66431.578125);
+  // a reference up to 256 s off either way still gives the same instant
+  EXPECT_DOUBLE_EQ(resolve_truncated_time_of_day(383.578125, midnight + 66431.578125 + 255.0), midnight + 66431.578125);
+  EXPECT_DOUBLE_EQ(resolve_truncated_time_of_day(383.578125, midnight + 66431.578125 - 255.0), midnight + 66431.578125);
+  // the truncated value wraps: 511.9 just before, 0.1 just after a multiple of 512 s
+  EXPECT_DOUBLE_EQ(resolve_truncated_time_of_day(511.875, midnight + 1024.5), midnight + 1023.875);
+  EXPECT_DOUBLE_EQ(resolve_truncated_time_of_day(0.125, midnight + 1023.5), midnight + 1024.125);
+  // Midnight: the day's last period is 86400 - 168 x 512 = 384 s long, the next day restarts at
+  // 0. Just after midnight, truncated 383.5 is 0.5 s before midnight (tod 86399.5), not 128.5 s
+  // after the period boundary that a plain modulo 512 of the epoch seconds would give.
+  EXPECT_DOUBLE_EQ(resolve_truncated_time_of_day(383.5, midnight + 86400.0 + 2.0), midnight + 86399.5);
+  EXPECT_DOUBLE_EQ(resolve_truncated_time_of_day(1.0, midnight + 86399.0), midnight + 86401.0);
+  for (double bad : {-0.1, 512.0, kNaN}) EXPECT_TRUE(std::isnan(resolve_truncated_time_of_day(bad, midnight)));
+  EXPECT_TRUE(std::isnan(resolve_truncated_time_of_day(1.0, kNaN)));
+}
+
+TEST(TimeOfDay, TruncatedTimesOfTheSpanishRecordingFollowItsTrailers) {
+  // Each CAT001 plot's I141, resolved against its block's .gps recording time, lies within a
+  // few seconds before it: the radar's time stamp, then the recorder's.
+  const auto file = read_file(data_path(kGpsCat001));
+  const BlockRecording rec = parse_gps(file);
+  ASSERT_FALSE(rec.error);
+  const Time day = 1462406400.0;  // any date: the recording has none
+  std::size_t n = 0;
+  double lag_min = 1e9, lag_max = -1e9;
+  for (const auto& b : rec.blocks) {
+    const DecodeResult r = decode(b.bytes);
+    for (const auto& d : r.records) {
+      const auto* p = std::get_if<cat001::Record>(&d.value);
+      if (!p) continue;
+      const Time recorded = day + *b.recording_tod_s;
+      const Time t = resolve_truncated_time_of_day(*p->truncated_time_of_day_s, recorded);
+      lag_min = std::min(lag_min, recorded - t);
+      lag_max = std::max(lag_max, recorded - t);
+      ++n;
+    }
+  }
+  EXPECT_EQ(n, 5255u);
+  EXPECT_GE(lag_min, 0.0);
+  EXPECT_LT(lag_max, 0.5);
+  std::cout << "[ tod      ] CAT001 I141 resolved against the .gps trailer: recorded " << lag_min << " to "
+            << lag_max << " s after the radar's time\n";
+}
