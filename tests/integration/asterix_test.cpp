@@ -388,7 +388,13 @@ TEST(AsterixReplay, SpainMultiradarPlotsAllArriveOnDds) {
             expected);
   EXPECT_EQ(stat(st, "decode.error"), 0u);
   EXPECT_EQ(stat(st, "cat034.north_marker.20/4"), 1u);  // about one scan of each radar
-  EXPECT_GT(stat(st, "block.unsupported.cat001"), 0u);  // other categories are skipped and counted
+  EXPECT_GT(stat(st, "block.unsupported.cat008"), 0u);  // categories radreg does not decode: counted
+  // the file's CAT001 plots and tracks (1534) come from radars that are not in the config:
+  // counted per source, not published; its CAT002 messages (66) are counted
+  EXPECT_EQ(stat(st, "cat001.records"), 1534u);
+  EXPECT_EQ(stat(st, "cat001.dropped.unknown_source"), 1534u);
+  EXPECT_EQ(stat(st, "cat001.unknown_source.20/130"), 122u);
+  EXPECT_EQ(stat(st, "cat002.records"), 66u);
   if (!HasFailure()) fs::remove_all(run.dir);
 }
 

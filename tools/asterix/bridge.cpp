@@ -21,6 +21,15 @@ std::string source_name(std::uint8_t sac, std::uint8_t sic) {
   return std::to_string(sac) + "/" + std::to_string(sic);
 }
 
+namespace {
+/// "cat048": the prefix of a category's counters.
+std::string category_counter(int category) {
+  std::ostringstream n;
+  n << "cat" << std::setw(3) << std::setfill('0') << category;
+  return n.str();
+}
+}  // namespace
+
 // ---------------------------------------------------------------------------------------------
 // Configuration
 
@@ -143,7 +152,7 @@ void Bridge::drop(const char* cat, const std::string& reason, const std::string&
   warn(name, shown + " record dropped: " + detail);
 }
 
-void Bridge::process(std::span<const std::uint8_t> bytes, std::optional<Time> reference) {
+void Bridge::process(std::span<const std::uint8_t> bytes, const TimeReference& ref) {
   scratch_.clear();
   ax::decode(bytes, scratch_);
   for (const ax::BlockInfo& b : scratch_.blocks) {
@@ -159,115 +168,193 @@ void Bridge::process(std::span<const std::uint8_t> bytes, std::optional<Time> re
     warn(reason, "decode error: " + e.to_string());
   }
   for (const ax::DecodedRecord& rec : scratch_.records) {
+    if (rec.out_of_limits) {
+      const std::string cat = category_counter(rec.category);
+      ++counters_[cat + ".records"];
+      drop(cat.c_str(), "out_of_limits", "a value outside the specification's limits");
+      continue;
+    }
     if (const auto* r48 = std::get_if<ax::cat048::Record>(&rec.value)) {
-      if (auto p = convert(*r48, reference)) {
+      if (auto p = convert(*r48, ref.external)) {
         ++counters_["cat048.published"];
         if (plot_sink_) plot_sink_(*p);
       }
+    } else if (const auto* r01 = std::get_if<ax::cat001::Record>(&rec.value)) {
+      if (auto p = convert(*r01, ref)) {
+        ++counters_["cat001.published"];
+        if (plot_sink_) plot_sink_(*p);
+      }
     } else if (const auto* r21 = std::get_if<ax::cat021::Record>(&rec.value)) {
-      if (auto a = convert(*r21, reference)) {
+      if (auto a = convert(*r21, ref.external)) {
         ++counters_["cat021.published"];
         if (adsb_sink_) adsb_sink_(*a);
       }
     } else if (const auto* r34 = std::get_if<ax::cat034::Record>(&rec.value)) {
-      account(*r34, reference);
+      account(*r34, ref.external);
+    } else if (const auto* r02 = std::get_if<ax::cat002::Record>(&rec.value)) {
+      account(*r02, ref.external);
+    } else {
+      ++counters_[category_counter(rec.category) + ".records"];  // decoded, not used (CAT062)
     }
   }
 }
 
-std::optional<double> Bridge::elevation(const Site& s, const ax::cat048::Record& r, double range_m,
-                                        double azimuth_deg) {
-  if (r.height_3d_ft) {
-    const double h = *r.height_3d_ft * ax::kMetresPerFoot + s.radar.geoid_undulation_m;
-    if (auto el = elevation_from_height(s.frame, range_m, azimuth_deg, h)) {
-      ++counters_["cat048.elevation.i110"];
-      return el;
+void Bridge::set_elevation(const Site& s, const TargetReport& t, RadarPlot& p) {
+  const std::string cat = t.cat;
+  auto from_height = [&](double height_m) {
+    return elevation_from_height(s.frame, p.polar.range_m, p.polar.azimuth_deg, height_m + s.radar.geoid_undulation_m);
+  };
+  if (t.height_3d_ft) {
+    if (auto el = from_height(*t.height_3d_ft * ax::kMetresPerFoot)) {
+      ++counters_[cat + ".elevation.i110"];
+      p.polar.elevation_deg = *el;
+      p.elevation_source = ElevationSource::kMeasured;
+      return;
     }
-    ++counters_["cat048.elevation.i110_unreachable"];
+    ++counters_[cat + ".elevation.i110_unreachable"];
   }
-  if (r.flight_level && !r.flight_level->garbled && !r.flight_level->not_validated) {
-    const double h = r.flight_level->pressure_altitude_m() + s.radar.geoid_undulation_m;
-    if (auto el = elevation_from_height(s.frame, range_m, azimuth_deg, h)) {
-      ++counters_["cat048.elevation.mode_c"];
-      return el;
+  if (t.flight_level && !t.flight_level->garbled && !t.flight_level->not_validated) {
+    if (auto el = from_height(t.flight_level->pressure_altitude_m())) {
+      ++counters_[cat + ".elevation.mode_c"];
+      p.polar.elevation_deg = *el;
+      p.elevation_source = ElevationSource::kFromModeC;
+      return;
     }
-    ++counters_["cat048.elevation.mode_c_unreachable"];
+    ++counters_[cat + ".elevation.mode_c_unreachable"];
   }
-  ++counters_["cat048.elevation.none"];
-  return std::nullopt;
+  ++counters_[cat + ".elevation.none"];
+  p.polar.elevation_deg = 0.0;
+  p.elevation_source = ElevationSource::kNone;
 }
 
-std::optional<RadarPlot> Bridge::convert(const ax::cat048::Record& r, std::optional<Time> reference) {
-  ++counters_["cat048.records"];
-  if (!r.data_source) {
-    drop("cat048", "no_data_source", "no I048/010 data source");
+template <class ResolveTime>
+std::optional<RadarPlot> Bridge::to_plot(const TargetReport& t, ResolveTime resolve_time) {
+  const std::string cat = t.cat;
+  std::string shown = cat;
+  std::transform(shown.begin(), shown.end(), shown.begin(), [](unsigned char ch) { return static_cast<char>(std::toupper(ch)); });
+  const std::string item = "I" + cat.substr(3) + "/";
+  ++counters_[cat + ".records"];
+  if (!t.source) {
+    drop(t.cat, "no_data_source", "no " + item + "010 data source");
     return std::nullopt;
   }
-  const std::string src = source_name(r.data_source->sac, r.data_source->sic);
-  const auto it = sites_.find(r.data_source->key());
+  const std::string src = source_name(t.source->sac, t.source->sic);
+  const auto it = sites_.find(t.source->key());
   if (it == sites_.end()) {
     // counted per SAC/SIC, and warned about per SAC/SIC (rate-limited)
-    ++counters_["cat048.dropped.unknown_source"];
-    const std::string per_source = "cat048.unknown_source." + src;
+    ++counters_[cat + ".dropped.unknown_source"];
+    const std::string per_source = cat + ".unknown_source." + src;
     ++counters_[per_source];
-    warn(per_source, "CAT048 record dropped: SAC/SIC " + src + " is not in the config");
+    warn(per_source, shown + " record dropped: SAC/SIC " + src + " is not in the config");
     return std::nullopt;
   }
   const Site& s = it->second;
-  if (r.descriptor && r.descriptor->sim) {
-    drop("cat048", "simulated", "simulated target report (I048/020 SIM) from " + src);
+  if (t.simulated) {
+    drop(t.cat, "simulated", "simulated target report (" + item + "020 SIM) from " + src);
     return std::nullopt;
   }
-  if (r.descriptor && r.descriptor->tst) {
-    drop("cat048", "test_target", "test target (I048/020 TST) from " + src);
+  if (t.test) {
+    drop(t.cat, "test_target", "test target (" + item + "020 TST) from " + src);
     return std::nullopt;
   }
-  if (!r.polar) {
-    drop("cat048", "no_position", "no I048/040 measured position from " + src);
+  if (!t.polar) {
+    drop(t.cat, "no_position", "no " + item + "040 measured position from " + src);
     return std::nullopt;
   }
-  if (!(r.polar->rho_nm > 0.0)) {
-    drop("cat048", "zero_range", "I048/040 rho = 0 from " + src);
+  if (!(t.polar->rho_nm > 0.0)) {
+    drop(t.cat, "zero_range", item + "040 rho = 0 from " + src);
     return std::nullopt;
   }
-  if (!r.time_of_day_s) {
-    drop("cat048", "no_time", "no I048/140 time of day from " + src);
-    return std::nullopt;
-  }
-  const auto t = tod_.resolve(*r.time_of_day_s, reference);
-  if (!t) {
-    drop("cat048", "no_date", "a time of day without a date: give --date or \"date\" in the config");
-    return std::nullopt;
-  }
+  const std::optional<Time> time = resolve_time(src);
+  if (!time) return std::nullopt;
   RadarPlot p;
   p.sensor = s.radar.id;
-  p.time = *t;
-  p.polar.range_m = r.polar->rho_m();
-  p.polar.azimuth_deg = wrap_360(r.polar->theta_deg);
-  p.polar.elevation_deg = elevation(s, r, p.polar.range_m, p.polar.azimuth_deg).value_or(0.0);
-  if (r.track_number) {
+  p.time = *time;
+  p.polar.range_m = t.polar->rho_m();
+  p.polar.azimuth_deg = wrap_360(t.polar->theta_deg);
+  set_elevation(s, t, p);
+  if (t.track_number) {
     p.has_track_number = true;
-    p.track_number = *r.track_number;
+    p.track_number = *t.track_number;
   } else {
-    ++counters_["cat048.no_track_number"];
+    ++counters_[cat + ".no_track_number"];
   }
-  if (r.mode_3a) {
-    if (!r.mode_3a->garbled && !r.mode_3a->not_validated) {
+  if (t.address) {
+    p.has_address = true;
+    p.address = *t.address & 0xFFFFFFu;
+  }
+  if (t.mode_3a) {
+    if (!t.mode_3a->garbled && !t.mode_3a->not_validated) {
       p.has_mode_3a = true;
-      p.mode_3a = r.mode_3a->code;
+      p.mode_3a = t.mode_3a->code;
     } else {
-      ++counters_["cat048.mode_3a.invalid"];
+      ++counters_[cat + ".mode_3a.invalid"];
     }
   }
-  if (r.flight_level) {
-    if (!r.flight_level->garbled && !r.flight_level->not_validated) {
+  if (t.flight_level) {
+    if (!t.flight_level->garbled && !t.flight_level->not_validated) {
       p.has_mode_c = true;
-      p.mode_c_height_m = r.flight_level->pressure_altitude_m();
+      p.mode_c_height_m = t.flight_level->pressure_altitude_m();
     } else {
-      ++counters_["cat048.mode_c.invalid"];
+      ++counters_[cat + ".mode_c.invalid"];
     }
   }
   return p;
+}
+
+namespace {
+/// The items CAT048 and CAT001 target reports have in common, under the same names.
+template <class Record>
+void common_items(const Record& r, auto& t) {
+  t.source = r.data_source;
+  t.simulated = r.descriptor && r.descriptor->sim;
+  t.test = r.descriptor && r.descriptor->tst;
+  t.polar = r.polar;
+  t.flight_level = r.flight_level;
+  t.mode_3a = r.mode_3a;
+}
+}  // namespace
+
+std::optional<RadarPlot> Bridge::convert(const ax::cat048::Record& r, std::optional<Time> reference) {
+  TargetReport t{"cat048"};
+  common_items(r, t);
+  t.height_3d_ft = r.height_3d_ft;
+  if (r.track_number) t.track_number = *r.track_number;
+  t.address = r.aircraft_address;
+  return to_plot(t, [&](const std::string& src) -> std::optional<Time> {
+    if (!r.time_of_day_s) {
+      drop("cat048", "no_time", "no I048/140 time of day from " + src);
+      return std::nullopt;
+    }
+    const auto time = tod_.resolve(*r.time_of_day_s, reference);
+    if (!time) drop("cat048", "no_date", "a time of day without a date: give --date or \"date\" in the config");
+    return time;
+  });
+}
+
+std::optional<RadarPlot> Bridge::convert(const ax::cat001::Record& r, const TimeReference& ref) {
+  TargetReport t{"cat001"};
+  common_items(r, t);
+  if (r.descriptor && r.descriptor->track && r.track_plot_number) t.track_number = *r.track_plot_number;
+  return to_plot(t, [&](const std::string& src) -> std::optional<Time> {
+    if (!r.truncated_time_of_day_s) {
+      drop("cat001", "no_time", "no I001/141 truncated time of day from " + src);
+      return std::nullopt;
+    }
+    // The reference: the recording time of the block, else the external time, else the latest
+    // time of day resolved (a north marker's, for instance).
+    std::optional<Time> reference;
+    if (ref.recording_tod_s) reference = tod_.resolve(*ref.recording_tod_s, ref.external);
+    if (!reference) reference = ref.external;
+    if (!reference) reference = tod_.last();
+    if (!reference) {
+      drop("cat001", "no_time_reference",
+           "an I001/141 truncated time of day with no time to resolve it against (no recording time, receive "
+           "time or earlier full time of day)");
+      return std::nullopt;
+    }
+    return ax::resolve_truncated_time_of_day(*r.truncated_time_of_day_s, *reference);
+  });
 }
 
 std::optional<AdsbReport> Bridge::convert(const ax::cat021::Record& r, std::optional<Time> reference) {
@@ -334,27 +421,47 @@ std::optional<AdsbReport> Bridge::convert(const ax::cat021::Record& r, std::opti
   return a;
 }
 
-void Bridge::account(const ax::cat034::Record& r, std::optional<Time> reference) {
-  ++counters_["cat034.records"];
-  const std::string src = r.data_source ? source_name(r.data_source->sac, r.data_source->sic) : "?";
-  const std::uint32_t key = r.data_source ? r.data_source->key() : 0xFFFFFFFFu;
-  const int type = r.message_type ? int{*r.message_type} : -1;
-  if (type == ax::cat034::kNorthMarker) {
-    ++counters_["cat034.north_marker." + src];
-    ScanStats& s = scans_[key];
-    ++s.north_markers;
-    if (r.antenna_period_s) s.antenna_period_s = r.antenna_period_s;
-    if (r.time_of_day_s) {
-      if (auto t = tod_.resolve(*r.time_of_day_s, reference)) {
-        if (!s.first_marker) s.first_marker = t;
-        s.last_marker = t;
-      }
-    }
-  } else if (type == ax::cat034::kSectorCrossing) {
-    ++counters_["cat034.sector_crossing"];
-  } else {
-    ++counters_["cat034.other_message"];
+void Bridge::account_service(const char* cat, const std::optional<ax::DataSourceId>& source, const char* type,
+                             std::optional<double> tod_s, std::optional<double> antenna_period_s,
+                             std::optional<Time> reference) {
+  const std::string c = cat;
+  ++counters_[c + ".records"];
+  const std::string src = source ? source_name(source->sac, source->sic) : "?";
+  const std::optional<Time> t = tod_s ? tod_.resolve(*tod_s, reference) : std::nullopt;
+  if (std::string(type) != "north_marker") {
+    ++counters_[c + "." + type];
+    return;
   }
+  ++counters_[c + ".north_marker." + src];
+  ScanStats& s = scans_[source ? source->key() : 0xFFFFFFFFu];
+  ++s.north_markers;
+  if (antenna_period_s) s.antenna_period_s = antenna_period_s;
+  if (t) {
+    if (!s.first_marker) s.first_marker = t;
+    s.last_marker = t;
+  }
+}
+
+void Bridge::account(const ax::cat034::Record& r, std::optional<Time> reference) {
+  const int type = r.message_type ? int{*r.message_type} : -1;
+  const char* name = type == ax::cat034::kNorthMarker      ? "north_marker"
+                     : type == ax::cat034::kSectorCrossing ? "sector_crossing"
+                                                            : "other_message";
+  account_service("cat034", r.data_source, name, r.time_of_day_s, r.antenna_period_s, reference);
+}
+
+void Bridge::account(const ax::cat002::Record& r, std::optional<Time> reference) {
+  const int type = r.message_type ? int{*r.message_type} : -1;
+  const char* name = "other_message";
+  switch (type) {
+    case ax::cat002::kNorthMarker: name = "north_marker"; break;
+    case ax::cat002::kSectorCrossing: name = "sector_crossing"; break;
+    case ax::cat002::kSouthMarker: name = "south_marker"; break;
+    case ax::cat002::kBlindZoneFilteringOn: name = "blind_zone_filtering_on"; break;
+    case ax::cat002::kBlindZoneFilteringOff: name = "blind_zone_filtering_off"; break;
+    default: break;
+  }
+  account_service("cat002", r.data_source, name, r.time_of_day_s, r.antenna_period_s, reference);
 }
 
 Counters Bridge::counters() const {
@@ -378,9 +485,14 @@ std::string Bridge::brief() const {
     return d;
   };
   std::ostringstream os;
-  os << "cat048 " << g("cat048.records") << " in, " << g("cat048.published") << " out, " << dropped("cat048")
-     << " dropped; cat021 " << g("cat021.records") << " in, " << g("cat021.published") << " out, " << dropped("cat021")
-     << " dropped; cat034 " << g("cat034.records") << "; decode errors " << g("decode.error");
+  for (const char* cat : {"cat048", "cat001", "cat021"}) {
+    if (std::string(cat) == "cat001" && g("cat001.records") == 0) continue;  // a CAT048-only feed: as before
+    os << cat << " " << g(std::string(cat) + ".records") << " in, " << g(std::string(cat) + ".published") << " out, "
+       << dropped(cat) << " dropped; ";
+  }
+  os << "cat034 " << g("cat034.records");
+  if (g("cat002.records")) os << "; cat002 " << g("cat002.records");
+  os << "; decode errors " << g("decode.error");
   return os.str();
 }
 

@@ -1,27 +1,40 @@
 // radreg-asterix's logic without I/O or DDS: the bridge configuration, ASTERIX records to
-// radreg samples (CAT048 -> RadarPlot, CAT021 -> AdsbReport, CAT034 counted), time of day to
-// absolute time, and the counters. tools/asterix/main.cpp adds the sockets, files and DDS.
+// radreg samples (CAT048 and CAT001 -> RadarPlot, CAT021 -> AdsbReport, CAT034 and CAT002
+// counted), time of day to absolute time, and the counters. tools/asterix/main.cpp adds the
+// sockets, files and DDS.
 //
-// Conversion rules (every dropped record is counted by reason, never guessed):
-//   CAT048 -> RadarPlot
+// Conversion rules (every record is accounted for: published, or dropped and counted under one
+// reason, never guessed; "<cat>.records" = "<cat>.published" + the "<cat>.dropped.*" counters):
+//   CAT048 and CAT001 -> RadarPlot
 //     * I010 SAC/SIC -> radar id through the config; unknown SAC/SIC: dropped, counted per SAC/SIC.
-//     * I140 time of day -> absolute time (TodResolver); missing: dropped.
-//     * I040 rho (NM -> m, slant range) and theta (azimuth from true north); missing: dropped
-//       (a record without a measured position, e.g. TYP 0 "no detection" track messages, is not
-//       a plot).
 //     * I020 SIM or TST set (simulated / test target): dropped.
-//     * elevation, in order of preference:
-//         1. I110 3-D height (ft above MSL): height above the ellipsoid = height + the site's
-//            geoid_undulation_m; the elevation is the one at which a target at the measured slant
-//            range and azimuth has that WGS-84 ellipsoidal height (elevation_from_height);
-//         2. I090 Mode C (validated, not garbled): the pressure altitude (FL x 100 ft) used as an
-//            approximate height above MSL, then as 1. Pressure altitude differs from the true
-//            height by the atmosphere's deviation from ISA (typically 100-300 m at cruise
-//            levels), so these elevations are approximate (about 0.1 deg at 100 km);
-//         3. neither (or the height is unreachable at that range): elevation 0, counted as
-//            cat048.elevation.none (the RadarPlot type has no flag field for it).
-//     * I161 track number (12 bits) -> track_number; I070 Mode 3/A (V = 0, G = 0) -> mode_3a;
-//       I090 Mode C (V = 0, G = 0) -> mode_c_height_m = FL x 30.48 m.
+//     * I040 rho (NM -> m, slant range) and theta (azimuth from true north); missing: dropped
+//       (a record without a measured position, e.g. a TYP 0 "no detection" CAT048 track message
+//       or a CAT001 track with only I042, is not a plot); rho = 0: dropped.
+//     * time: CAT048 I140 time of day -> absolute time (TodResolver); missing: dropped.
+//       CAT001 I141 truncated time of day (modulo 512 s) -> the instant nearest a reference
+//       (asterix::resolve_truncated_time_of_day, right within +-256 s): the recording time of
+//       the block (a .gps trailer, dated like a time of day), else the external reference (the
+//       receive time or the pcap capture time), else the latest time of day resolved from a full
+//       ToD item (e.g. the radar's CAT002 north marker); none: dropped ("no_time_reference").
+//     * elevation and RadarPlot::elevation_source, in order of preference:
+//         1. I048/110 3-D height (ft above MSL), kMeasured: height above the ellipsoid = height +
+//            the site's geoid_undulation_m; the elevation is the one at which a target at the
+//            measured slant range and azimuth has that WGS-84 ellipsoidal height
+//            (elevation_from_height);
+//         2. I048/090 or I001/090 Mode C (validated, not garbled), kFromModeC: the pressure
+//            altitude (FL x 100 ft) used as an approximate height above MSL, then as 1. Pressure
+//            altitude differs from the true height by the atmosphere's deviation from ISA
+//            (typically 100-300 m at cruise levels), so these elevations are approximate (about
+//            0.1 deg at 100 km);
+//         3. neither (or the height is unreachable at that range): elevation 0, kNone, counted as
+//            <cat>.elevation.none.
+//     * track number: I048/161 (12 bits), or I001/161 (16 bits) of a CAT001 track (I001/020
+//       TYP = 1); a record without one is published as an untracked plot
+//       (has_track_number = false), counted as <cat>.no_track_number.
+//     * I220 (CAT048 only) -> has_address, address (Mode S 24-bit address).
+//     * I070 Mode 3/A (V = 0, G = 0) -> mode_3a; I090 Mode C (V = 0, G = 0) -> mode_c_height_m
+//       = FL x 30.48 m; invalid ones are counted and left out.
 //   CAT021 -> AdsbReport (any SAC/SIC: AdsbReport has no source field)
 //     * I080 address, I170 callsign, I071 time of applicability of the position (else I073 time
 //       of message reception), I131 high-resolution position (else I130), I140 geometric height
@@ -31,8 +44,12 @@
 //     * I160 ground vector -> vel_east = gs sin(track), vel_north = gs cos(track); I157 geometric
 //       vertical rate (else I155 barometric) -> vel_up; a value with its RE bit set is not used.
 //     * I090 -> nacp, nic (NUCp/NIC field).
-//   CAT034: north markers and sector crossings counted per SAC/SIC, with the mean interval
-//   between north markers (the scan period seen) and the I041 antenna period.
+//   CAT034 and CAT002 (service messages, never published): counted by message type (north
+//   marker per SAC/SIC, sector crossing, south marker, blind zone filtering on/off, other), with
+//   the mean interval between north markers (the scan period seen) and the I041 antenna period.
+//   Their times of day are resolved too (a reference for the truncated times of CAT001).
+//   Any record with a value outside its specification's limits (DecodedRecord::out_of_limits) is
+//   dropped as <cat>.dropped.out_of_limits; CAT062 and other categories are counted per block.
 #pragma once
 
 #include <cstdint>
@@ -44,6 +61,8 @@
 #include <string>
 #include <vector>
 
+#include "asterix/cat001.hpp"
+#include "asterix/cat002.hpp"
 #include "asterix/cat021.hpp"
 #include "asterix/cat034.hpp"
 #include "asterix/cat048.hpp"
@@ -107,6 +126,8 @@ class TodResolver {
   explicit TodResolver(std::optional<Time> date_midnight = std::nullopt) : date_(date_midnight) {}
   std::optional<Time> resolve(double tod_s, std::optional<Time> external_reference);
   bool has_date() const { return date_.has_value(); }
+  /// The latest instant resolved, if any.
+  std::optional<Time> last() const { return last_; }
   /// Times the resolved UTC day changed from one record to the next.
   std::uint64_t day_changes() const { return day_changes_; }
 
@@ -118,6 +139,14 @@ class TodResolver {
 
 /// Counters by name, e.g. "cat048.dropped.unknown_source".
 using Counters = std::map<std::string, std::uint64_t>;
+
+/// The times a datagram or a recorded block comes with (see TodResolver and the CAT001 rule).
+struct TimeReference {
+  /// Absolute time: the receive time (host clock) or the pcap capture time.
+  std::optional<Time> external;
+  /// Recording time of day (a .gps block trailer), s since UTC midnight, no date.
+  std::optional<double> recording_tod_s;
+};
 
 /// Decodes ASTERIX buffers and hands the converted samples to the sinks; counts everything.
 class Bridge {
@@ -135,13 +164,19 @@ class Bridge {
   }
 
   /// Decodes every data block of `bytes` (a UDP datagram, or one block of a recording) and
-  /// converts its records. `reference`: the external time reference (see TodResolver).
-  void process(std::span<const std::uint8_t> bytes, std::optional<Time> reference);
+  /// converts its records, with the times `ref` (see TimeReference).
+  void process(std::span<const std::uint8_t> bytes, const TimeReference& ref);
+  /// The same with only an external time reference.
+  void process(std::span<const std::uint8_t> bytes, std::optional<Time> reference) {
+    process(bytes, TimeReference{reference, std::nullopt});
+  }
 
   /// Conversions of single records (also used by process()). nullopt: dropped, reason counted.
   std::optional<RadarPlot> convert(const asterix::cat048::Record& r, std::optional<Time> reference);
+  std::optional<RadarPlot> convert(const asterix::cat001::Record& r, const TimeReference& ref);
   std::optional<AdsbReport> convert(const asterix::cat021::Record& r, std::optional<Time> reference);
   void account(const asterix::cat034::Record& r, std::optional<Time> reference);
+  void account(const asterix::cat002::Record& r, std::optional<Time> reference);
 
   /// Adds n to a counter (also for main's own counters: input, DDS).
   void count(const std::string& name, std::uint64_t n = 1) { counters_[name] += n; }
@@ -165,8 +200,27 @@ class Bridge {
     std::optional<Time> first_marker, last_marker;
     std::optional<double> antenna_period_s;
   };
-  std::optional<double> elevation(const Site& s, const asterix::cat048::Record& r, double range_m,
-                                  double azimuth_deg);
+  /// What CAT048 and CAT001 target reports give a RadarPlot (see the rules above).
+  struct TargetReport {
+    const char* cat = "";  ///< "cat048", "cat001"
+    std::optional<asterix::DataSourceId> source{};
+    bool simulated = false, test = false;
+    std::optional<asterix::PolarPosition> polar{};
+    std::optional<double> height_3d_ft{};
+    std::optional<asterix::FlightLevel> flight_level{};
+    std::optional<asterix::Mode3A> mode_3a{};
+    std::optional<TrackNumber> track_number{};
+    std::optional<Icao24> address{};
+  };
+  /// Checks and converts a target report; `resolve_time` gives its time, or nullopt after
+  /// counting why not.
+  template <class ResolveTime>
+  std::optional<RadarPlot> to_plot(const TargetReport& t, ResolveTime resolve_time);
+  void set_elevation(const Site& s, const TargetReport& t, RadarPlot& p);
+  /// Counts a north marker, sector crossing, ... of CAT034 or CAT002.
+  void account_service(const char* cat, const std::optional<asterix::DataSourceId>& source, const char* type,
+                       std::optional<double> tod_s, std::optional<double> antenna_period_s,
+                       std::optional<Time> reference);
   void warn(const std::string& reason, const std::string& message);
   void drop(const char* cat, const std::string& reason, const std::string& detail);
 

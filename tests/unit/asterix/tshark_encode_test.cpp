@@ -313,22 +313,9 @@ std::vector<Bytes> real_cat048_records(std::size_t max_per_file) {
 
 /// tshark's reading of each record of `records`, one block per record, one datagram each.
 std::vector<TsRecord> tshark_records(int category, const std::vector<Bytes>& records) {
-  std::vector<UdpDatagram> dgs(records.size());
   std::vector<Bytes> blocks;
   for (const auto& r : records) blocks.push_back(raw_block(category, {r}));
-  for (std::size_t i = 0; i < records.size(); ++i) {
-    dgs[i].src_port = dgs[i].dst_port = 8600;
-    dgs[i].payload = blocks[i];
-  }
-  std::vector<std::uint8_t> pcap;
-  EXPECT_FALSE(write_pcap(dgs, pcap));
-  const std::string path = temp_path("records");
-  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(pcap.data()),
-                                               static_cast<std::streamsize>(pcap.size()));
-  int status = 0;
-  const Pdml ts = read_with_tshark(path, "8600", &status);
-  std::filesystem::remove(path);
-  EXPECT_EQ(status, 0);
+  const Pdml ts = read_datagrams_with_tshark("records", blocks);
   std::vector<TsRecord> out;
   for (const auto& [key, t] : ts.records) out.push_back(t);
   EXPECT_EQ(out.size(), records.size());

@@ -242,18 +242,7 @@ TEST(Tshark, CroatiaCat001TracksAreReadWithThePlotUap) {
   // the track UAP, this test fails: compare the tracks then.
   const auto blocks = datagrams_of(kAst001);
   ASSERT_FALSE(blocks.empty());
-  std::vector<UdpDatagram> dgs(1);
-  dgs[0].src_port = dgs[0].dst_port = 8600;
-  dgs[0].payload = blocks[0];
-  std::vector<std::uint8_t> pcap;
-  ASSERT_FALSE(write_pcap(dgs, pcap));
-  const std::string path = temp_path("cat001_tracks");
-  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(pcap.data()),
-                                               static_cast<std::streamsize>(pcap.size()));
-  int status = 0;
-  const Pdml ts = read_with_tshark(path, "8600", &status);
-  std::filesystem::remove(path);
-  ASSERT_EQ(status, 0);
+  const Pdml ts = read_datagrams_with_tshark("cat001_tracks", {blocks[0]});
   ASSERT_FALSE(ts.records.empty());
   const TsRecord& first = ts.records.begin()->second;
   ASSERT_TRUE(first.first("001_020_TYP"));

@@ -443,33 +443,34 @@ inline void report(const std::string& label, const Stats& st) {
   }
 }
 
-/// Wrap each buffer into a UDP datagram to port 8600, write a temporary pcap, read it with
-/// tshark and validate; the statistics.
-inline Stats validate_datagrams(const std::string& label, const std::vector<Bytes>& payloads, bool decode_ok = true) {
-  Stats st;
-  std::vector<UdpDatagram> dgs;
+/// tshark's reading of `payloads`, each wrapped into a UDP datagram to port 8600 of a temporary
+/// pcap (frame i holds payload i, at offset 42).
+inline Pdml read_datagrams_with_tshark(const std::string& label, const std::vector<Bytes>& payloads) {
+  std::vector<UdpDatagram> dgs(payloads.size());
   for (std::size_t i = 0; i < payloads.size(); ++i) {
-    UdpDatagram d;
-    d.time = 1.0 * static_cast<double>(i);
-    d.src_ip = 0x0A000001;
-    d.dst_ip = 0x0A000002;
-    d.src_port = 8600;
-    d.dst_port = 8600;
-    d.payload = payloads[i];
-    dgs.push_back(d);
+    dgs[i].time = 1.0 * static_cast<double>(i);
+    dgs[i].src_ip = 0x0A000001;
+    dgs[i].dst_ip = 0x0A000002;
+    dgs[i].src_port = dgs[i].dst_port = 8600;
+    dgs[i].payload = payloads[i];
   }
   std::vector<std::uint8_t> pcap;
   EXPECT_FALSE(write_pcap(dgs, pcap));
   const std::string path = temp_path(label.substr(label.find_last_of('/') + 1));
-  {
-    std::ofstream f(path, std::ios::binary);
-    f.write(reinterpret_cast<const char*>(pcap.data()), static_cast<std::streamsize>(pcap.size()));
-  }
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(pcap.data()), static_cast<std::streamsize>(pcap.size()));
   int status = 0;
-  const Pdml ts = read_with_tshark(path, "8600", &status);
+  Pdml ts = read_with_tshark(path, "8600", &status);
   std::filesystem::remove(path);
   EXPECT_EQ(status, 0) << "tshark on " << label;
   EXPECT_FALSE(ts.records.empty()) << label << ": tshark found no ASTERIX record";
+  return ts;
+}
+
+/// Validate `payloads` (see read_datagrams_with_tshark); the statistics.
+inline Stats validate_datagrams(const std::string& label, const std::vector<Bytes>& payloads, bool decode_ok = true) {
+  Stats st;
+  const Pdml ts = read_datagrams_with_tshark(label, payloads);
   std::vector<Frame> frames;
   for (const auto& b : payloads) frames.push_back({b, 42});
   validate(label, ts, frames, st, decode_ok);

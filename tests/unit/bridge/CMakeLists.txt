@@ -1,0 +1,1 @@
+radreg_unit_test(bridge radreg_asterix_bridge)
