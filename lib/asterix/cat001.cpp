@@ -65,7 +65,7 @@ constexpr Element<XP> k150[] = {
 constexpr Element<double> k141[] = {
     quantity<double>("VALUE", 0, 16, Coding::kUnsigned, kTime128, "s", Self{})};  // truncated ToD
 constexpr Element<double> k120[] = {
-    quantity<double>("VALUE", 0, 8, Coding::kSigned, 1.0 / 256.0, "NM/s", Self{})};  // Doppler speed
+    quantity<double>("VALUE", 0, 8, Coding::kSigned, kNm256, "NM/s", Self{})};  // Doppler speed
 constexpr Element<int> k131[] = {quantity<int>("VALUE", 0, 8, Coding::kSigned, 1.0, "dBm", Self{})};
 
 using cat001::Record;

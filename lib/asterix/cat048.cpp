@@ -25,9 +25,9 @@ constexpr Element<double> kRunlengthDeg[] = {
 constexpr Element<int> kDbm[] = {quantity<int>("VALUE", 0, 8, Coding::kSigned, 1.0, "dBm", Self{})};
 constexpr Element<std::uint8_t> kCount[] = {bits<std::uint8_t>("VALUE", 0, 8, Self{})};
 constexpr Element<double> kRangeDiff[] = {
-    quantity<double>("VALUE", 0, 8, Coding::kSigned, 1.0 / 256.0, "NM", Self{})};
+    quantity<double>("VALUE", 0, 8, Coding::kSigned, kNm256, "NM", Self{})};
 constexpr Element<double> kAzimuthDiff[] = {
-    quantity<double>("VALUE", 0, 8, Coding::kSigned, 360.0 / 16384.0, "deg", Self{})};
+    quantity<double>("VALUE", 0, 8, Coding::kSigned, kAngle14, "deg", Self{})};
 using PC = cat048::PlotCharacteristics;
 constexpr Subfield k130[] = {
     sub<&PC::srl_deg, kRunlengthDeg>("SRL", 1), sub<&PC::srr, kCount>("SRR", 1), sub<&PC::sam_dbm, kDbm>("SAM", 1),

@@ -54,12 +54,14 @@ using TS = cat062::TrackStatus;
 constexpr Element<TS> k080[] = {
     flag<TS>("MON", 0, &TS::mon), flag<TS>("SPI", 1, &TS::spi), flag<TS>("MRH", 2, &TS::mrh),
     bits<TS>("SRC", 3, 3, &TS::src), flag<TS>("CNF", 6, &TS::cnf),
-    flag<TS>("SIM", 8, &TS::sim), flag<TS>("TSE", 9, &TS::tse), flag<TS>("TSB", 10, &TS::tsb), flag<TS>("FPC", 11, &TS::fpc),
-    flag<TS>("AFF", 12, &TS::aff), flag<TS>("STP", 13, &TS::stp), flag<TS>("KOS", 14, &TS::kos),
+    flag<TS>("SIM", 8, &TS::sim), flag<TS>("TSE", 9, &TS::tse), flag<TS>("TSB", 10, &TS::tsb),
+    flag<TS>("FPC", 11, &TS::fpc), flag<TS>("AFF", 12, &TS::aff), flag<TS>("STP", 13, &TS::stp),
+    flag<TS>("KOS", 14, &TS::kos),
     flag<TS>("AMA", 16, &TS::ama), bits<TS>("MD4", 17, 2, &TS::md4), flag<TS>("ME", 19, &TS::me),
     flag<TS>("MI", 20, &TS::mi), bits<TS>("MD5", 21, 2, &TS::md5),
-    flag<TS>("CST", 24, &TS::cst), flag<TS>("PSR", 25, &TS::psr), flag<TS>("SSR", 26, &TS::ssr), flag<TS>("MDS", 27, &TS::mds),
-    flag<TS>("ADS", 28, &TS::ads), flag<TS>("SUC", 29, &TS::suc), flag<TS>("AAC", 30, &TS::aac),
+    flag<TS>("CST", 24, &TS::cst), flag<TS>("PSR", 25, &TS::psr), flag<TS>("SSR", 26, &TS::ssr),
+    flag<TS>("MDS", 27, &TS::mds), flag<TS>("ADS", 28, &TS::ads), flag<TS>("SUC", 29, &TS::suc),
+    flag<TS>("AAC", 30, &TS::aac),
     bits<TS>("SDS", 32, 2, &TS::sds), bits<TS>("EMS", 34, 3, &TS::ems), flag<TS>("PFT", 37, &TS::pft),
     flag<TS>("FPLT", 38, &TS::fplt),
     flag<TS>("DUPT", 40, &TS::dupt), flag<TS>("DUPF", 41, &TS::dupf), flag<TS>("DUPM", 42, &TS::dupm),
@@ -109,7 +111,8 @@ constexpr UapItem kItems[] = {
     // FRN 1-7
     fixed<&Record::data_source, kDataSource>("I062/010", 2), spare_frn(),
     fixed<&Record::service_id, kOctet>("I062/015", 1), fixed<&Record::time_of_track_s, kTimeOfDay>("I062/070", 3),
-    fixed<&Record::position, k105>("I062/105", 8), fixed<&Record::cartesian, kVector<kX, kY, 24, kHalfMetre, kM>>("I062/100", 6),
+    fixed<&Record::position, k105>("I062/105", 8),
+    fixed<&Record::cartesian, kVector<kX, kY, 24, kHalfMetre, kM>>("I062/100", 6),
     fixed<&Record::velocity, kVector<kVX, kVY, 16, kQuarter, kMps>>("I062/185", 4),
     // FRN 8-14
     fixed<&Record::acceleration, kVector<kAX, kAY, 8, kQuarter, kMps2>>("I062/210", 2),
@@ -118,7 +121,8 @@ constexpr UapItem kItems[] = {
     extended<&Record::status, k080>("I062/080"), compound<&Record::update_ages, k290>("I062/290"),
     // FRN 15-21
     fixed<&Record::movement, k200>("I062/200", 1), skipped("I062/295", k295),
-    fixed<&Record::measured_fl, kFlightLevel16<false>>("I062/136", 2), fixed<&Record::geometric_altitude_ft, kGeometricHeight<false>>("I062/130", 2),
+    fixed<&Record::measured_fl, kFlightLevel16<false>>("I062/136", 2),
+    fixed<&Record::geometric_altitude_ft, kGeometricHeight<false>>("I062/130", 2),
     fixed<&Record::barometric_altitude, k135>("I062/135", 2),
     fixed<&Record::rate_of_climb_ft_min, kVerticalRate>("I062/220", 2), skipped("I062/390", k390),
     // FRN 22-28

@@ -394,7 +394,7 @@ struct Subfield {
   const Codec* codec = nullptr;  ///< nullptr: skipped (its extent only)
 };
 
-/// Decode, test, encode and visit a compound item's subfields (compound.cpp).
+/// Decode, encode and visit a compound item's subfields (item_table.cpp).
 bool decode_compound(std::span<const Subfield> subfields, const char* item, Bytes b, void* value);
 std::optional<EncodeError> encode_compound(std::span<const Subfield> subfields, const void* value,
                                            const char* item, std::vector<std::uint8_t>& out);

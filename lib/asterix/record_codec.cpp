@@ -84,7 +84,8 @@ const Uap* encoding_uap(const Uap& root, const void* record, std::optional<Encod
     const std::span<const UapItem> common = root.items.first(static_cast<std::size_t>(root.select_after));
     for (const Uap* v : root.variations) {
       for (const UapItem& i : v->items) {
-        const bool is_common = std::any_of(common.begin(), common.end(), [&](const UapItem& c) { return c.codec == i.codec; });
+        const bool is_common =
+            std::any_of(common.begin(), common.end(), [&](const UapItem& c) { return c.codec == i.codec; });
         if (i.codec && !is_common && i.codec->present(record)) {
           err = EncodeError{root.items[root.select_after - 1].spec.name, root.select_failure};
           return nullptr;

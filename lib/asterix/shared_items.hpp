@@ -11,6 +11,7 @@ namespace radreg::asterix::table {
 // LSBs used by more than one item.
 inline constexpr double kAngle16 = 360.0 / 65536.0;  ///< 16-bit azimuth / heading, degrees
 inline constexpr double kAngle8 = 360.0 / 256.0;     ///< 8-bit sector number, degrees
+inline constexpr double kAngle14 = 360.0 / 16384.0;  ///< azimuth differences (I048/130 APD, I002/090 AE)
 inline constexpr double kTime128 = 1.0 / 128.0;      ///< time of day and periods, seconds
 inline constexpr double kQuarter = 0.25;             ///< FL, m/s, s of the 1/4 LSBs
 inline constexpr double kSpeed14 = 1.0 / 16384.0;    ///< ground speed, NM/s

@@ -28,7 +28,8 @@ Time resolve_truncated_time_of_day(double truncated_s, Time reference) {
   Time best = kNaN;
   for (int day = -1; day <= 1; ++day) {
     const Time midnight = utc_midnight(reference) + day * kSecondsPerDay;
-    const double k = std::clamp(std::round((reference - midnight - truncated_s) / kTruncatedTimeOfDayPeriod), 0.0, kmax);
+    const double k =
+        std::clamp(std::round((reference - midnight - truncated_s) / kTruncatedTimeOfDayPeriod), 0.0, kmax);
     const Time t = midnight + truncated_s + k * kTruncatedTimeOfDayPeriod;
     if (std::isnan(best) || std::abs(t - reference) < std::abs(best - reference)) best = t;
   }

@@ -84,6 +84,13 @@ void BM_DecodeCat048Multiradar(benchmark::State& state) {
 }
 BENCHMARK(BM_DecodeCat048Multiradar)->Unit(benchmark::kMillisecond);
 
+void BM_DecodeCat001Plots(benchmark::State& state) {
+  // The Spanish CAT001/CAT002 slice: 5255 CAT001 plots, 136 CAT002 north markers.
+  static const Corpus c = load({"spain_sac20_cat001_cat002_9min.gps"});
+  run_decode(state, c);
+}
+BENCHMARK(BM_DecodeCat001Plots)->Unit(benchmark::kMillisecond);
+
 void BM_EncodeCat048(benchmark::State& state) {
   // Re-encode the CAT048 records of the 6-s multi-radar file, 20 per block.
   static const Corpus c = load({"spain_sac20_multiradar_6s.gps"});

@@ -22,6 +22,11 @@ std::string source_name(std::uint8_t sac, std::uint8_t sic) {
 }
 
 namespace {
+std::string upper(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char ch) { return static_cast<char>(std::toupper(ch)); });
+  return s;
+}
+
 /// "cat048": the prefix of a category's counters.
 std::string category_counter(int category) {
   std::ostringstream n;
@@ -147,9 +152,7 @@ void Bridge::warn(const std::string& reason, const std::string& message) {
 void Bridge::drop(const char* cat, const std::string& reason, const std::string& detail) {
   const std::string name = std::string(cat) + ".dropped." + reason;
   ++counters_[name];
-  std::string shown(cat);
-  std::transform(shown.begin(), shown.end(), shown.begin(), [](unsigned char ch) { return static_cast<char>(std::toupper(ch)); });
-  warn(name, shown + " record dropped: " + detail);
+  warn(name, upper(cat) + " record dropped: " + detail);
 }
 
 void Bridge::process(std::span<const std::uint8_t> bytes, const TimeReference& ref) {
@@ -230,8 +233,7 @@ void Bridge::set_elevation(const Site& s, const TargetReport& t, RadarPlot& p) {
 template <class ResolveTime>
 std::optional<RadarPlot> Bridge::to_plot(const TargetReport& t, ResolveTime resolve_time) {
   const std::string cat = t.cat;
-  std::string shown = cat;
-  std::transform(shown.begin(), shown.end(), shown.begin(), [](unsigned char ch) { return static_cast<char>(std::toupper(ch)); });
+  const std::string shown = upper(cat);
   const std::string item = "I" + cat.substr(3) + "/";
   ++counters_[cat + ".records"];
   if (!t.source) {
