@@ -16,7 +16,9 @@ using wire::Bytes;
 template <std::size_t... I>
 void* emplace_record(RecordValue& v, int category, std::index_sequence<I...>) {
   void* p = nullptr;
-  (void)((std::variant_alternative_t<I, RecordValue>::kCategory == category ? (p = &v.emplace<I>(), true) : false) ||
+  (void)((std::variant_alternative_t<I, RecordValue>::kCategory == category
+              ? (p = v.index() == I ? static_cast<void*>(&std::get<I>(v)) : &v.emplace<I>(), true)
+              : false) ||
          ...);
   return p;
 }

@@ -4,14 +4,6 @@
 
 namespace radreg::asterix::table {
 
-std::uint64_t extract_bits(const std::uint8_t* p, unsigned bit, unsigned width) {
-  const unsigned first = bit / 8, last = (bit + width - 1) / 8;
-  std::uint64_t v = 0;
-  for (unsigned i = first; i <= last; ++i) v = (v << 8) | p[i];
-  const unsigned right = (last + 1) * 8 - (bit + width);
-  return (v >> right) & ((std::uint64_t{1} << width) - 1);
-}
-
 void insert_bits(std::uint8_t* p, unsigned bit, unsigned width, std::uint64_t raw) {
   const unsigned first = bit / 8, last = (bit + width - 1) / 8;
   const unsigned right = (last + 1) * 8 - (bit + width);
@@ -56,20 +48,6 @@ std::string limits_text(const Scalar& s) {
 }
 
 }  // namespace
-
-double to_value(const Scalar& s, std::uint64_t raw) {
-  const double x = s.coding == Coding::kSigned ? static_cast<double>(wire::sign_extend(
-                                                     static_cast<std::uint32_t>(raw), static_cast<int>(s.width)))
-                                               : static_cast<double>(raw);
-  return x * s.lsb;
-}
-
-bool within_limits(const Scalar& s, double v) {
-  const Limits& l = s.limits;
-  if (!std::isnan(l.min) && v < l.min) return false;
-  if (!std::isnan(l.max) && (l.max_open ? v >= l.max : v > l.max)) return false;
-  return true;
-}
 
 std::optional<std::uint64_t> to_raw(const Scalar& s, double value, std::string& why) {
   if (!std::isfinite(value)) {

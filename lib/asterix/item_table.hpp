@@ -142,7 +142,13 @@ void set(T& v, const Member<T>& m, double x) {
 }
 
 /// The raw bits [bit, bit + width) of p, big-endian (width <= 32).
-std::uint64_t extract_bits(const std::uint8_t* p, unsigned bit, unsigned width);
+inline std::uint64_t extract_bits(const std::uint8_t* p, unsigned bit, unsigned width) {
+  const unsigned first = bit / 8, last = (bit + width - 1) / 8;
+  std::uint64_t v = 0;
+  for (unsigned i = first; i <= last; ++i) v = (v << 8) | p[i];
+  const unsigned right = (last + 1) * 8 - (bit + width);
+  return (v >> right) & ((std::uint64_t{1} << width) - 1);
+}
 /// ORs raw (its low `width` bits) into bits [bit, bit + width) of p.
 void insert_bits(std::uint8_t* p, unsigned bit, unsigned width, std::uint64_t raw);
 
@@ -155,8 +161,18 @@ struct Scalar {
   const char* unit;
   Limits limits;
 };
-double to_value(const Scalar& s, std::uint64_t raw);
-bool within_limits(const Scalar& s, double value);
+inline double to_value(const Scalar& s, std::uint64_t raw) {
+  const double x = s.coding == Coding::kSigned
+                       ? static_cast<double>(wire::sign_extend(static_cast<std::uint32_t>(raw), static_cast<int>(s.width)))
+                       : static_cast<double>(raw);
+  return x * s.lsb;
+}
+inline bool within_limits(const Scalar& s, double v) {
+  const Limits& l = s.limits;
+  if (!std::isnan(l.min) && v < l.min) return false;
+  if (!std::isnan(l.max) && (l.max_open ? v >= l.max : v > l.max)) return false;
+  return true;
+}
 /// Raw bits of `value`, or the reason it cannot be encoded (appended to `why`).
 std::optional<std::uint64_t> to_raw(const Scalar& s, double value, std::string& why);
 

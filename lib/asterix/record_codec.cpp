@@ -1,6 +1,7 @@
 #include "asterix/record_codec.hpp"
 
 #include <algorithm>
+#include <bit>
 
 namespace radreg::asterix::detail {
 
@@ -164,8 +165,8 @@ bool decode_record(const Uap& root, Bytes data, std::size_t& pos, std::size_t ab
     return uap != nullptr;
   };
   result = RecordResult{};
-  for (int frn = 1; frn <= 64; ++frn) {
-    if (((bits >> (frn - 1)) & 1) == 0) continue;
+  for (std::uint64_t left = bits; left; left &= left - 1) {
+    const int frn = std::countr_zero(left) + 1;
     if (!chosen && frn > root.select_after && !choose())
       return fail(start, root.items[root.select_after - 1].spec.name, root.select_failure);
     if (!defined(*uap, frn))
