@@ -68,7 +68,7 @@ TEST(Service, BadSamplesAreCountedByReasonAndDropped) {
   probe.publish(plot(99, 1, now, 50000, 10, 1));          // unknown_sensor
   RadarPlot untracked = plot(1, 1, now, 50000, 10, 1);
   untracked.has_track_number = false;
-  probe.publish(untracked);                               // no_track_number
+  probe.publish(untracked);                               // held: a tentative own track (auto)
   AdsbReport a;
   a.icao24 = 0xabcdef;
   a.time = now;
@@ -86,8 +86,9 @@ TEST(Service, BadSamplesAreCountedByReasonAndDropped) {
   EXPECT_EQ(probe.counter("plot.rejected.time_future"), 1u);
   EXPECT_EQ(probe.counter("plot.rejected.time_past"), 1u);
   EXPECT_EQ(probe.counter("plot.rejected.unknown_sensor"), 1u);
-  EXPECT_EQ(probe.counter("plot.rejected.no_track_number"), 1u);
-  EXPECT_EQ(probe.counter("plot.accepted"), n0.at("plot.accepted") + 1);
+  EXPECT_EQ(probe.counter("plot.rejected.no_track_number"), 0u);  // track_numbers "auto": tracked by radreg
+  EXPECT_EQ(probe.counter("plot.held"), 1u);                       // ... as a tentative track, not published
+  EXPECT_EQ(probe.counter("plot.accepted"), n0.at("plot.accepted") + 2);
   EXPECT_EQ(probe.counter("adsb.rejected.non_finite"), 1u);
   EXPECT_EQ(probe.counter("adsb.rejected.position"), 1u);
   EXPECT_EQ(probe.counter("track.published"), n0.at("track.published") + 1);
