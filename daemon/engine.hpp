@@ -75,6 +75,10 @@ class RadarEngine {
 
   /// Hot path: tracks and filters one validated plot (see PlotOutcome).
   PlotOutcome on_plot(const RadarPlot& p, FilteredTrack& out, Reject& reject);
+  /// The matched pairs of the sliding window (worker thread only: a copy).
+  std::vector<MatchedPair> window_pairs() const { return {pairs_.begin(), pairs_.end()}; }
+  /// The tracker's counts now (hot-path thread only, e.g. offline).
+  const TrackerStats& tracker_stats_now() const { return tracker_.stats(); }
   /// The tracker's counts (renumberings, tentative tracks, the tentative bound ...): read it from
   /// the hot path's thread or while it is quiet (a snapshot for the status).
   TrackerStats tracker_stats() const {

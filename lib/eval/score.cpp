@@ -1,6 +1,7 @@
 #include "eval/score.hpp"
 
 #include <cmath>
+#include <limits>
 #include <unordered_map>
 
 namespace radreg {
@@ -18,62 +19,70 @@ PolarMae Accumulator::mae() const {
   return {r / d, a / d, e / d, n};
 }
 
-// Radar 0 only (the evaluator of several radars, false alarms and track-number changes is a
-// rewrite of its own).
-PolarMae score_raw(const SimOutput& sim) {
-  Accumulator acc;
-  for (const auto& p : sim.radars.at(0).plots)
-    if (!p.false_alarm) acc.add(p.plot.polar, p.true_polar);  // clutter has no target to miss
-  return acc.mae();
+MaeScore score_raw(const SimOutput& sim, std::size_t radar, Time t_from) {
+  MaeScore s;
+  Accumulator all, coop, non;
+  for (const auto& p : sim.radars.at(radar).plots) {
+    if (p.plot.time < t_from || p.false_alarm || p.flight >= sim.flights.size()) continue;
+    all.add(p.plot.polar, p.true_polar);
+    (sim.flights[p.flight].cooperative ? coop : non).add(p.plot.polar, p.true_polar);
+  }
+  s.all = all.mae();
+  s.cooperative = coop.mae();
+  s.non_cooperative = non.mae();
+  return s;
 }
 
-TrackScore score_tracks(const SimOutput& sim, const std::vector<FilteredTrack>& tracks, double settle_s, Time t_from) {
-  TrackScore s;
+MaeScore score_states(const SimOutput& sim, std::size_t radar, const std::vector<ScoredState>& states, double settle_s,
+                      Time t_from) {
+  MaeScore s;
   s.settle_s = settle_s;
-  Accumulator raw, raw_c, raw_n;
-  const std::vector<SimPlot>& plots = sim.radars.at(0).plots;
-  for (const auto& p : plots) {
-    if (p.plot.time < t_from || p.false_alarm) continue;
-    raw.add(p.plot.polar, p.true_polar);
-    (sim.flights[p.flight].cooperative ? raw_c : raw_n).add(p.plot.polar, p.true_polar);
-  }
-  s.raw = raw.mae();
-  s.raw_coop = raw_c.mae();
-  s.raw_noncoop = raw_n.mae();
-
-  std::unordered_map<TrackNumber, std::size_t> flight_of;
-  for (const auto& p : plots)
-    if (p.plot.has_track_number && p.flight < sim.flights.size()) flight_of.emplace(p.plot.track_number, p.flight);
+  const RadarFrame frame(sim.radars.at(radar).radar.site);
   std::unordered_map<TrackNumber, Time> first;
-  for (const auto& t : tracks) {
-    auto [it, fresh] = first.try_emplace(t.track_number, t.time);
-    if (!fresh && t.time < it->second) it->second = t.time;
+  for (const auto& st : states) {
+    auto [it, fresh] = first.try_emplace(st.track, st.time);
+    if (!fresh && st.time < it->second) it->second = st.time;
   }
-  Accumulator f, fc, fn, fb, fu;
-  for (const auto& t : tracks) {
-    const auto it = flight_of.find(t.track_number);
-    if (it == flight_of.end()) {
-      ++s.unmatched;
+  Accumulator all, coop, non, biased, unbiased;
+  for (const auto& st : states) {
+    if (st.truth >= sim.flights.size()) {
+      ++s.false_states;
       continue;
     }
-    if (t.time - first[t.track_number] < settle_s || t.time < t_from) continue;
-    const TruthPath& path = sim.paths[it->second];
-    if (!path.covers(t.time)) {
-      ++s.unmatched;
-      continue;
-    }
-    const Polar truth = enu_to_polar(path.position(t.time));
-    const Polar est = enu_to_polar(t.enu_m);
-    f.add(est, truth);
-    (sim.flights[it->second].cooperative ? fc : fn).add(est, truth);
-    (t.bias_version > 0 ? fb : fu).add(est, truth);
+    if (st.time - first[st.track] < settle_s || st.time < t_from) continue;
+    const TruthPath& path = sim.paths[st.truth];
+    if (!path.covers(st.time)) continue;
+    const Polar truth = enu_to_polar(path.position(frame, st.time));
+    const Polar est = enu_to_polar(st.enu_m);
+    all.add(est, truth);
+    (sim.flights[st.truth].cooperative ? coop : non).add(est, truth);
+    (st.bias_version > 0 ? biased : unbiased).add(est, truth);
   }
-  s.filtered = f.mae();
-  s.filtered_coop = fc.mae();
-  s.filtered_noncoop = fn.mae();
-  s.filtered_biased = fb.mae();
-  s.filtered_unbiased = fu.mae();
+  s.all = all.mae();
+  s.cooperative = coop.mae();
+  s.non_cooperative = non.mae();
+  s.biased = biased.mae();
+  s.unbiased = unbiased.mae();
   return s;
+}
+
+std::vector<ScoredState> attribute_by_distance(const SimOutput& sim, std::size_t radar,
+                                               const std::vector<FilteredTrack>& tracks, double max_distance_m) {
+  const RadarFrame frame(sim.radars.at(radar).radar.site);
+  const SensorId id = sim.radars.at(radar).radar.id;
+  std::vector<ScoredState> out;
+  for (const FilteredTrack& t : tracks) {
+    if (t.sensor != id) continue;
+    ScoredState s{t.track_number, t.time, t.enu_m, t.vel_enu_mps, kNoTruth, t.bias_version, t.associated, t.icao24};
+    double best = max_distance_m;
+    for (std::size_t f = 0; f < sim.flights.size(); ++f) {
+      if (sim.flights[f].ghost || !sim.paths[f].covers(t.time)) continue;
+      const double d = (sim.paths[f].position(frame, t.time) - t.enu_m).norm();
+      if (d < best) best = d, s.truth = f;
+    }
+    out.push_back(s);
+  }
+  return out;
 }
 
 }  // namespace radreg

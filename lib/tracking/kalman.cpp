@@ -111,6 +111,21 @@ double CvFilter::update(Time t, const Polar& z, const MeasurementNoise& noise) {
   return update(z, noise);
 }
 
+void CvFilter::add_process_noise(double dt, double q_horizontal, double q_vertical) {
+  if (!initialized_ || !(dt > 0.0)) return;
+  P_ += cv_process_noise(dt, q_horizontal, q_vertical);
+}
+
+double CvFilter::nis_with_extra_noise(Time t, const Polar& z, const MeasurementNoise& noise, double q_horizontal,
+                                      double q_vertical) const {
+  if (!initialized_ || t < t_) return kRejected;
+  CvFilter copy = *this;
+  const double dt = t - t_;
+  copy.predict(t);
+  copy.add_process_noise(dt, q_horizontal, q_vertical);
+  return position_nis(copy.x_, copy.P_, convert_measurement(z, noise));
+}
+
 double CvFilter::nis(Time t, const Polar& z, const MeasurementNoise& noise) const {
   if (!initialized_ || t < t_) return kRejected;
   CvFilter copy = *this;

@@ -72,6 +72,13 @@ class CvFilter {
   /// NIS the measurement would have after predicting to t, state untouched (gating).
   /// Returns kRejected when not initialised or t < time().
   double nis(Time t, const Polar& z, const MeasurementNoise& noise) const;
+  /// Adds process noise beyond the configured one over dt (q's in m²/s³) to the current
+  /// covariance: after predict(), a manoeuvre the CV model does not expect (the tracker's
+  /// manoeuvre gate), so that the velocity re-converges at once.
+  void add_process_noise(double dt, double q_horizontal, double q_vertical);
+  /// NIS the measurement would have after predict(t) plus add_process_noise(t − time(), q_h, q_v).
+  double nis_with_extra_noise(Time t, const Polar& z, const MeasurementNoise& noise, double q_horizontal,
+                              double q_vertical) const;
   /// The same with a Measurement (tracking/filter.hpp's interface).
   void init(const Measurement& m) { init(m.time, m.polar, m.noise); }
   double update(const Measurement& m) { return update(m.time, m.polar, m.noise); }

@@ -169,21 +169,18 @@ Tracker::Slot Tracker::continuity(const RadarPlot& plot, const Measurement& m) {
   const double hi = cfg_.renumber.max_silence_scans * cfg_.scan_period_s;
   Slot best = kNone;
   double best_nis = std::numeric_limits<double>::infinity();
-  int candidates = 0;
   for (Slot s : active_) {
     const Track& tr = slots_[s];
-    if (!tr.numbered || tr.plots < cfg_.renumber.min_plots) continue;
-    bool pending = false;
-    for (const auto& p : pending_) pending = pending || p.slot == s;
-    if (pending) continue;
+    if (!tr.numbered) continue;
+    // the same Mode S address is the aircraft: a short track, and a wide (plausibility) gate
+    const bool same_address = plot.has_address && tr.has_address && plot.address == tr.address;
+    if (plot.has_address && tr.has_address && !same_address) continue;
+    if (!same_address && tr.plots < cfg_.renumber.min_plots) continue;
     const double silence = m.time - tr.last_update;
     if (silence < lo || silence > hi) continue;
-    if (plot.has_address && tr.has_address && plot.address != tr.address) continue;
-    const double nis = gate_nis(tr, m, c, cfg_.renumber.gate_nis);
+    const double nis = gate_nis(tr, m, c, same_address ? cfg_.renumber.address_gate_nis : cfg_.renumber.gate_nis);
     if (nis < 0.0) continue;
-    ++candidates;
-    // the same Mode S address decides; else the smallest NIS
-    const double key = (plot.has_address && tr.has_address) ? nis - 1e6 : nis;
+    const double key = same_address ? nis - 1e6 : nis;  // the address decides, then the smallest NIS
     if (key < best_nis) best_nis = key, best = s;
   }
   return best;
@@ -229,7 +226,9 @@ TrackUpdate Tracker::on_numbered(const RadarPlot& plot, const Measurement& m) {
     if (plot.track_number == p.new_number) {
       const Track& tr = slots_[p.slot];
       const ConvertedMeasurement c = convert_measurement(m.polar, m.noise);
-      if (m.time > tr.last_update && gate_nis(tr, m, c, cfg_.renumber.gate_nis) < 0.0) {
+      const bool same_address = plot.has_address && tr.has_address && plot.address == tr.address;
+      if (m.time > tr.last_update &&
+          gate_nis(tr, m, c, same_address ? cfg_.renumber.address_gate_nis : cfg_.renumber.gate_nis) < 0.0) {
         undo(k);
       } else if (++p.verified >= cfg_.renumber.verify_plots) {
         ++stats_.renumbered;
@@ -250,6 +249,13 @@ TrackUpdate Tracker::on_numbered(const RadarPlot& plot, const Measurement& m) {
       if (m.time <= tr.filter.time()) return u;
       PendingLink link{cont, tr.radar_number, plot.track_number, tr, plot, m, 0};
       if (!update(tr, m, plot)) return u;
+      // a number that is itself still provisional, renumbered again: the earlier link stands
+      for (std::size_t k = 0; k < pending_.size(); ++k)
+        if (pending_[k].slot == cont) {
+          ++stats_.renumbered;
+          pending_.erase(pending_.begin() + static_cast<std::ptrdiff_t>(k));
+          break;
+        }
       pending_.push_back(std::move(link));
       by_radar_.erase(tr.radar_number);
       tr.radar_number = plot.track_number;
@@ -324,7 +330,27 @@ TrackUpdate Tracker::on_own(const RadarPlot& plot, const Measurement& m) {
       nis_tent = key, best_tent = s;
     }
   }
-  const Slot chosen = best_conf != kNone ? best_conf : best_tent;
+  Slot chosen = best_conf != kNone ? best_conf : best_tent;
+  bool manoeuvre = false;
+  if (best_conf == kNone && !gated_recent) {
+    // the manoeuvre gate: a confirmed track not hit this scan, with far more process noise
+    const double qm = cfg_.own.manoeuvre_q;
+    double best = std::numeric_limits<double>::infinity();
+    Slot found = kNone;
+    for (Slot s : active_) {
+      const Track& tr = slots_[s];
+      if (tr.numbered || !tr.confirmed || m.time - tr.last_update < open_after || m.time < tr.gate.time()) continue;
+      if (plot.has_address && tr.has_address && plot.address != tr.address) continue;
+      if (!may_gate(tr.gate, m.time, c.z, c.R.trace() + 3.0 * qm * std::pow(m.time - tr.gate.time(), 3) / 3.0, gate)) continue;
+      const double nis = tr.gate.nis_with_extra_noise(m.time, m.polar, m.noise, qm, 0.1 * qm);
+      if (nis >= 0.0 && nis <= gate && nis < best) best = nis, found = s;
+    }
+    if (found != kNone) {
+      chosen = found;
+      manoeuvre = true;
+      ++stats_.manoeuvre_gated;
+    }
+  }
   if (chosen == kNone) {
     if (gated_recent) {
       ++stats_.duplicates;
@@ -350,6 +376,11 @@ TrackUpdate Tracker::on_own(const RadarPlot& plot, const Measurement& m) {
     return u;
   }
   Track& tr = slots_[chosen];
+  if (manoeuvre) {
+    const double dt = m.time - tr.gate.time();
+    tr.gate.predict(m.time);
+    tr.gate.add_process_noise(dt, cfg_.own.manoeuvre_q, 0.1 * cfg_.own.manoeuvre_q);
+  }
   if (!update(tr, m, plot)) return u;  // kOutOfOrder
   u.track = &tr;
   if (tr.confirmed) {

@@ -66,6 +66,14 @@ struct OwnTrackingConfig {
   MofNConfig confirm{3, 4};           ///< hits of the last opportunities to confirm
   int max_misses = 5;                 ///< a confirmed track is deleted after this many missed scans in a row
   double gate_nis = 16.27;            ///< χ²(3) at 99.9 %: the gate of a plot on a track
+  /// The manoeuvre gate: a plot no track's gate takes is tried on the confirmed tracks with this
+  /// much more process noise (m²/s³, horizontal; a tenth of it vertical) — a turn or a speed
+  /// change the CV prediction does not expect (4σ ≈ 1 km over 5 s: real trajectories carry
+  /// speed jumps of tens of m/s) — before it may start a tentative track. A track that takes a
+  /// plot this way gets that noise in its association filter (it re-converges at once). Measured
+  /// on primary-clutter: track-number changes per flight 0.27 without it, 0.05 with it, 0.13
+  /// with it restricted to the scan after a hit.
+  double manoeuvre_q = 2000.0;
   double max_speed_mps = 600.0;       ///< a tentative track faster than this fails (not an aircraft)
   double miss_slack = 0.5;            ///< a plot may be this share of a scan late before it is a miss
   double duplicate_fraction = 0.5;    ///< a track takes at most one plot per this share of a scan
@@ -79,6 +87,9 @@ struct RenumberConfig {
   double min_silence_scans = 0.5;     ///< ... and at least this many (not hit in the current scan)
   double gate_nis = 16.27;            ///< the new number's first plot is in the old track's gate
   std::uint32_t min_plots = 3;        ///< the old track has a velocity (not a one-plot track)
+  /// With the same Mode S address on both, the aircraft is known: any track length, and only a
+  /// plausibility gate (NIS ≤ this: ~10 σ).
+  double address_gate_nis = 100.0;
   /// A continuity is provisional until this many more plots of the new number fell in the
   /// track's gate; a plot outside it, or the old number coming back, undoes it (the old track
   /// gets its state back, the new number its own track).
@@ -146,6 +157,7 @@ struct TrackerStats {
   std::uint64_t capped = 0;           ///< plots dropped by the tentative bound
   std::uint64_t numbered_deleted = 0; ///< numbered tracks deleted by the timeout
   std::uint64_t address_conflicts = 0;///< a plot's Mode S address differs from its track's
+  std::uint64_t manoeuvre_gated = 0;  ///< plots taken by a confirmed track's manoeuvre gate
 };
 
 class Tracker {

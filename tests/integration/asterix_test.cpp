@@ -501,11 +501,14 @@ TEST(AsterixEndToEnd, SimOverUdpThroughTheBridgeIntoRadregd) {
   for (const TrackNumber tn : numbers) EXPECT_TRUE(seen.count(tn)) << "no filtered track for " << tn;
   // the measurements survived the ASTERIX quantisation (range 1/256 NM, azimuth 360/2^16 deg,
   // I110 height 25 ft, time 1/128 s): the corrected tracks beat the raw plots as over DDS
-  const TrackScore s = score_tracks(sim, tracks, 3 * sc.radars.at(0).scan_period_s);
-  EXPECT_EQ(s.unmatched, 0u);
-  EXPECT_LT(s.filtered.range_m, s.raw.range_m);
-  EXPECT_LT(s.filtered_biased.elevation_deg, 0.5 * s.raw.elevation_deg);
-  EXPECT_LT(s.filtered_biased.azimuth_deg, 0.5 * s.raw.azimuth_deg);
+  // every recorded state is within 3 km of a truth (its own flight: the tracks are good)
+  const std::vector<ScoredState> states = attribute_by_distance(sim, 0, tracks, 3000.0);
+  const MaeScore s = score_states(sim, 0, states, 3 * sc.radars.at(0).scan_period_s);
+  const MaeScore raw = score_raw(sim, 0);
+  EXPECT_EQ(s.false_states, 0u);
+  EXPECT_LT(s.all.range_m, raw.all.range_m);
+  EXPECT_LT(s.biased.elevation_deg, 0.5 * raw.all.elevation_deg);
+  EXPECT_LT(s.biased.azimuth_deg, 0.5 * raw.all.azimuth_deg);
   if (!HasFailure()) fs::remove_all(run.dir);
 }
 

@@ -52,16 +52,19 @@ TEST(EndToEnd, FilteredTracksForEveryRadarTrackAndBetterThanRaw) {
   EXPECT_EQ(r.tracks.size(), sim.radars.at(0).plots.size());
   ASSERT_FALSE(r.biases.empty()) << "no BiasEstimate published";
 
-  const TrackScore s = score_tracks(sim, r.tracks, 3 * sc.radars.at(0).scan_period_s);
-  EXPECT_EQ(s.unmatched, 0u);
-  EXPECT_LT(s.filtered.range_m, s.raw.range_m);
-  EXPECT_LT(s.filtered.azimuth_deg, s.raw.azimuth_deg);
-  EXPECT_LT(s.filtered.elevation_deg, s.raw.elevation_deg);
+  // every recorded state is within 3 km of a truth (its own flight: the tracks are good)
+  const std::vector<ScoredState> states = attribute_by_distance(sim, 0, r.tracks, 3000.0);
+  const MaeScore s = score_states(sim, 0, states, 3 * sc.radars.at(0).scan_period_s);
+  const MaeScore raw = score_raw(sim, 0);
+  EXPECT_EQ(s.false_states, 0u);
+  EXPECT_LT(s.all.range_m, raw.all.range_m);
+  EXPECT_LT(s.all.azimuth_deg, raw.all.azimuth_deg);
+  EXPECT_LT(s.all.elevation_deg, raw.all.elevation_deg);
   // after the first bias, the correction is substantial (bias is ~5x the noise here), and the
   // tracks after the swap to a bias are much better than before it
-  EXPECT_LT(s.filtered_biased.elevation_deg, 0.5 * s.raw.elevation_deg);
-  EXPECT_LT(s.filtered_biased.azimuth_deg, 0.5 * s.raw.azimuth_deg);
-  EXPECT_LT(s.filtered_biased.elevation_deg, 0.5 * s.filtered_unbiased.elevation_deg);
+  EXPECT_LT(s.biased.elevation_deg, 0.5 * raw.all.elevation_deg);
+  EXPECT_LT(s.biased.azimuth_deg, 0.5 * raw.all.azimuth_deg);
+  EXPECT_LT(s.biased.elevation_deg, 0.5 * s.unbiased.elevation_deg);
   // the published bias converged to the truth: its effect within 15 m everywhere in coverage
   const BiasEstimate& last = r.biases.back();
   for (const auto& p : sim.radars.at(0).plots) {
@@ -121,6 +124,7 @@ TEST(Eval, PaperS2TableHasEveryMethodAndThePaperMethodBeatsRaw) {
   // the rigid bias is recovered: its effect at the traffic centroid within a few metres
   EXPECT_LT(j["methods"]["paper"]["bias_effect_error_at_centroid_m"].get<double>(), 10.0);
   // association on paper-s2: every association correct
-  EXPECT_GE(j["association"]["per_track"]["precision"].get<double>(), 0.995);
+  EXPECT_GE(j["methods"]["radreg"]["association"]["per_track"]["precision"].get<double>(), 0.995);
+  EXPECT_GE(j["methods"]["radreg"]["association"]["per_track"]["recall"].get<double>(), 0.95);
   if (!HasFailure()) fs::remove_all(run.dir);
 }

@@ -197,16 +197,18 @@ nlohmann::json association_json(const EvalReport& r) {
   return j;
 }
 
-nlohmann::json error_model_json(const EvalReport& r) {
+nlohmann::json error_model_json(const ErrorModelReport& e, const std::vector<std::string>& plot_files) {
   nlohmann::json j;
   j["source"] = "raw residuals radar - synced ADS-B of the associated pairs (no bias removed)";
-  j["pairs"] = r.error_model.pairs;
-  j["range"] = axis_json(r.error_model.range);
-  j["azimuth"] = axis_json(r.error_model.azimuth);
-  j["elevation"] = axis_json(r.error_model.elevation);
-  if (!r.plot_files.empty()) j["plots"] = r.plot_files;
+  j["pairs"] = e.pairs;
+  j["range"] = axis_json(e.range);
+  j["azimuth"] = axis_json(e.azimuth);
+  j["elevation"] = axis_json(e.elevation);
+  if (!plot_files.empty()) j["plots"] = plot_files;
   return j;
 }
+
+nlohmann::json error_model_json(const EvalReport& r) { return error_model_json(r.error_model, r.plot_files); }
 
 void print_eval_report(const EvalReport& r, std::ostream& out) {
   const AssociationScore& s = r.score;
@@ -249,8 +251,12 @@ void print_eval_report(const EvalReport& r, std::ostream& out) {
     }
   }
 
-  const ErrorModelReport& e = r.error_model;
-  out << "\nerror model: raw residuals radar - ADS-B of " << e.pairs
+  out << "\n";
+  print_error_model(r.error_model, r.plot_files, out);
+}
+
+void print_error_model(const ErrorModelReport& e, const std::vector<std::string>& plot_files, std::ostream& out) {
+  out << "error model: raw residuals radar - ADS-B of " << e.pairs
       << " matched pairs; Gaussian mixture, K by BIC\n";
   out << "  " << std::left << std::setw(16) << "axis" << std::right << std::setw(3) << "K" << std::setw(9)
       << "weight" << std::setw(12) << "mean" << std::setw(12) << "sigma" << "   robust: median, MAD-sigma\n";
@@ -270,7 +276,7 @@ void print_eval_report(const EvalReport& r, std::ostream& out) {
       out << "\n";
     }
   }
-  for (const auto& f : r.plot_files) out << "  picture: " << f << "\n";
+  for (const auto& f : plot_files) out << "  picture: " << f << "\n";
 }
 
 std::string error_model_svg(const AxisErrorModel& axis, const std::string& title) {

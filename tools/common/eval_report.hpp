@@ -62,6 +62,9 @@ EvalReport run_eval_report(const Scenario& scenario, const SimOutput& sim,
 nlohmann::json association_json(const EvalReport& r);
 /// The "error_model" object of tools/eval/SCHEMA.md.
 nlohmann::json error_model_json(const EvalReport& r);
+nlohmann::json error_model_json(const ErrorModelReport& e, const std::vector<std::string>& plot_files);
+/// The mixture table per axis (and the pictures written).
+void print_error_model(const ErrorModelReport& e, const std::vector<std::string>& plot_files, std::ostream& out);
 /// The text tables (association scores, then the mixture per axis).
 void print_eval_report(const EvalReport& r, std::ostream& out);
 

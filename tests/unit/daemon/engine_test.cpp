@@ -46,14 +46,14 @@ TEST(Engine, EstimatesTheRigidBiasAndImprovesTracks) {
   RadarEngine e(cfg.restart.radars[0], cfg.restart.filter, cfg.restart.bias);
   EXPECT_EQ(e.bias()->estimate.version, 0u);
   std::size_t ia = 0;
-  std::vector<FilteredTrack> out;
+  std::vector<ScoredState> out;
   FilteredTrack ft;
   int accepted = 0;
   for (const auto& sp : sim.radars.at(0).plots) {
     while (ia < sim.adsb.size() && sim.adsb[ia].report.time <= sp.plot.time) e.on_adsb(sim.adsb[ia++].report);
     Reject r;
     ASSERT_EQ(e.on_plot(sp.plot, ft, r), PlotOutcome::kPublished);
-    out.push_back(ft);
+    out.push_back({ft.track_number, ft.time, ft.enu_m, ft.vel_enu_mps, sp.flight, ft.bias_version, ft.associated, ft.icao24});
     if (e.new_plots() >= 300) accepted += e.recompute_bias().accepted;
   }
   ASSERT_GT(accepted, 0);
@@ -73,9 +73,9 @@ TEST(Engine, EstimatesTheRigidBiasAndImprovesTracks) {
       right |= sp.plot.track_number == tn && sim.flights[sp.flight].icao24 == icao;
     EXPECT_TRUE(right) << "track " << tn;
   }
-  const TrackScore s = score_tracks(sim, out, 12.0);
-  EXPECT_LT(s.filtered_biased.azimuth_deg, 0.4 * s.raw.azimuth_deg);
-  EXPECT_LT(s.filtered_biased.elevation_deg, 0.3 * s.raw.elevation_deg);
+  const MaeScore s = score_states(sim, 0, out, 12.0), raw = score_raw(sim, 0);
+  EXPECT_LT(s.biased.azimuth_deg, 0.4 * raw.all.azimuth_deg);
+  EXPECT_LT(s.biased.elevation_deg, 0.3 * raw.all.elevation_deg);
   // the noise estimated from the data is near the truth's (50/100/100 m ENU at ~100 km)
   EXPECT_GT(b->noise.range_sigma_m, 30.0);
   EXPECT_LT(b->noise.range_sigma_m, 150.0);
