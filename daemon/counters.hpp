@@ -34,6 +34,8 @@ enum class Counter : std::uint16_t {
   kTrackDuplicate,
   kTrackTentativeCapped,
   kTrackAddressConflict,
+  kTrackManoeuvreGated,
+  kTrackIdentityDoubts,
   kBiasPublished,
   kBiasAttempts,
   kBiasRejectedByGuard,
@@ -93,6 +95,8 @@ constexpr CounterNameTable make_counter_names() {
   t.set(Counter::kTrackDuplicate, "track.duplicate_plots");
   t.set(Counter::kTrackTentativeCapped, "track.tentative_capped");
   t.set(Counter::kTrackAddressConflict, "track.address_conflicts");
+  t.set(Counter::kTrackManoeuvreGated, "track.manoeuvre_gated");
+  t.set(Counter::kTrackIdentityDoubts, "track.identity_doubts");
   t.set(Counter::kBiasPublished, "bias.published");
   t.set(Counter::kBiasAttempts, "bias.attempts");
   t.set(Counter::kBiasRejectedByGuard, "bias.rejected_by_guard");

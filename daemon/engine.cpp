@@ -113,6 +113,11 @@ PlotOutcome RadarEngine::on_plot(const RadarPlot& p, FilteredTrack& out, Reject&
 
   const TrackUpdate u = tracker_.on_plot(p, Measurement{c.time, c.polar, noise_for(p, snap->noise)});
   tracker_.drain_deleted([](TrackNumber) {});
+  tracker_.drain_identity_doubts([this](TrackNumber n, Time t) {
+    std::lock_guard lk(inbox_mu_);
+    if (inbox_doubts_.size() < bias_cfg_.max_window_plots) inbox_doubts_.emplace_back(n, t);
+    else inbox_dropped_.fetch_add(1, std::memory_order_relaxed);
+  });
   track_count_.store(tracker_.confirmed_count(), std::memory_order_relaxed);
   if ((++stats_tick_ & 63u) == 0) {  // the status reads a snapshot, refreshed every 64 plots
     std::lock_guard lk(stats_mu_);
@@ -140,6 +145,12 @@ PlotOutcome RadarEngine::on_plot(const RadarPlot& p, FilteredTrack& out, Reject&
   out.address = tr.address;
   const auto a = snap->associations.find(tr.number);
   out.associated = a != snap->associations.end();
+  if (out.associated) {
+    // an association older than a doubt on the track's identity (a crossing) is not published:
+    // the worker ends it and the track earns a new one on its own plots
+    const auto since = snap->associated_since.find(tr.number);
+    if (since != snap->associated_since.end() && tr.identity_doubt >= since->second) out.associated = false;
+  }
   out.icao24 = out.associated ? a->second : 0;
   out.bias_version = snap->estimate.version;
 
@@ -182,13 +193,17 @@ void RadarEngine::drain_inbox() {
   // to the inbox does not allocate once the rate is steady
   std::vector<RadarPlot>& plots = drained_plots_;
   std::vector<AdsbReport>& adsb = drained_adsb_;
+  std::vector<std::pair<TrackNumber, Time>>& doubts = drained_doubts_;
   plots.clear();
   adsb.clear();
+  doubts.clear();
   {
     std::lock_guard lk(inbox_mu_);
     plots.swap(inbox_plots_);
     adsb.swap(inbox_adsb_);
+    doubts.swap(inbox_doubts_);
   }
+  for (const auto& [n, t] : doubts) associator_.identity_reset(n, t);
   // Replay the inbox in time order, as the samples would arrive live: ADS-B up to each batch's
   // time, plots in batches of one second of radar time (the associator keeps only a few scans
   // of gate points, so ADS-B must not run far ahead of the plots).
@@ -310,6 +325,7 @@ WorkerResult RadarEngine::recompute_bias() {
     if (!st.associated) continue;
     snap->associations[st.track] = st.icao24;
     snap->tmp[st.track] = st.tmp;
+    snap->associated_since[st.track] = st.associated_since;
   }
   const std::vector<MatchedPair> pairs(pairs_.begin(), pairs_.end());
   const std::size_t tracks = count_tracks(pairs);
@@ -319,6 +335,7 @@ WorkerResult RadarEngine::recompute_bias() {
     auto keep = std::make_shared<BiasSnapshot>(*current);
     keep->associations = snap->associations;
     keep->tmp = snap->tmp;
+    keep->associated_since = snap->associated_since;
     install(keep);
   };
   if (pairs.size() < bias_cfg_.min_pairs || tracks < bias_cfg_.min_tracks) {
@@ -337,6 +354,7 @@ WorkerResult RadarEngine::recompute_bias() {
     auto keep = std::make_shared<BiasSnapshot>(*current);
     keep->associations = snap->associations;
     keep->tmp = snap->tmp;
+    keep->associated_since = snap->associated_since;
     keep->noise = noise_of(current->estimate.bias, pairs);
     install(keep);
     r.reason = "bias fixed (bias.method = fixed)";

@@ -39,6 +39,7 @@ struct BiasSnapshot {
   MeasurementNoise noise;                        ///< noise level estimated from the data
   std::unordered_map<TrackNumber, Icao24> associations;  ///< radar track -> ADS-B flight
   std::unordered_map<TrackNumber, double> tmp;   ///< track match percentage of those associations
+  std::unordered_map<TrackNumber, Time> associated_since;  ///< data time each association started
 };
 
 struct WorkerResult {
@@ -140,6 +141,7 @@ class RadarEngine {
   mutable std::mutex inbox_mu_;
   std::vector<RadarPlot> inbox_plots_;
   std::vector<AdsbReport> inbox_adsb_;
+  std::vector<std::pair<TrackNumber, Time>> inbox_doubts_;  // identity doubts for the associator
   std::atomic<std::size_t> new_plots_{0};
   std::atomic<std::uint64_t> inbox_dropped_{0};
   std::atomic<std::uint64_t> assoc_started_{0};
@@ -149,6 +151,7 @@ class RadarEngine {
   // worker state: association and the sliding window of matched pairs
   std::vector<RadarPlot> drained_plots_;
   std::vector<AdsbReport> drained_adsb_;
+  std::vector<std::pair<TrackNumber, Time>> drained_doubts_;
   Associator associator_;
   std::deque<MatchedPair> pairs_;
   RegistrationConfig reg_cfg_;

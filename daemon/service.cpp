@@ -214,6 +214,8 @@ void Service::publish_status() {
     ts.duplicates += t.duplicates;
     ts.capped += t.capped;
     ts.address_conflicts += t.address_conflicts;
+    ts.manoeuvre_gated += t.manoeuvre_gated;
+    ts.identity_doubts += t.identity_doubts;
   }
   counters_.set(Counter::kTrackRenumbered, ts.renumbered);
   counters_.set(Counter::kTrackTentative, ts.tentative_started);
@@ -223,6 +225,8 @@ void Service::publish_status() {
   counters_.set(Counter::kTrackDuplicate, ts.duplicates);
   counters_.set(Counter::kTrackTentativeCapped, ts.capped);
   counters_.set(Counter::kTrackAddressConflict, ts.address_conflicts);
+  counters_.set(Counter::kTrackManoeuvreGated, ts.manoeuvre_gated);
+  counters_.set(Counter::kTrackIdentityDoubts, ts.identity_doubts);
   counters_.set(Counter::kAssociationInboxDropped, dropped);
   for (int k = 1; k < kAssociationEndReasons; ++k)
     counters_.set(association_ended(static_cast<AssociationEndReason>(k)), ended[static_cast<std::size_t>(k)]);

@@ -102,6 +102,17 @@ void Associator::process_plot(const RadarPlot& p, std::vector<AssociationEvent>&
 
   auto [it, fresh] = tracks_.try_emplace(p.track_number, config_.tmp);
   Track& tr = it->second;
+  if (!resets_.empty()) {
+    const auto r = resets_.find(p.track_number);
+    if (r != resets_.end() && p.time >= r->second.front()) {
+      // every reset due by this plot: the votes so far may be another aircraft's
+      if (tr.flight) end(p.track_number, tr, p.time, AssociationEndReason::kIdentityUncertain, events);
+      tr.window = TrackMatchWindow(config_.tmp);
+      auto& due = r->second;
+      due.erase(due.begin(), std::upper_bound(due.begin(), due.end(), p.time));
+      if (due.empty()) resets_.erase(r);
+    }
+  }
   tr.last_seen = fresh ? p.time : std::max(tr.last_seen, p.time);
   tr.window.add(p.time, v);
   decide(p.track_number, tr, p.time, events);
@@ -170,6 +181,11 @@ void Associator::end(TrackNumber id, Track& tr, Time t, AssociationEndReason why
   tr.flight.reset();
 }
 
+void Associator::identity_reset(TrackNumber track, Time t) {
+  auto& due = resets_[track];
+  due.insert(std::upper_bound(due.begin(), due.end(), t), t);
+}
+
 void Associator::start(TrackNumber id, Track& tr, Icao24 j, Time t,
                        std::vector<AssociationEvent>& events) {
   tr.flight = j;
@@ -189,6 +205,7 @@ void Associator::sweep_timeouts(Time now, std::vector<AssociationEvent>& events)
     Track& tr = tracks_.at(id);
     end(id, tr, tr.last_seen + config_.track_timeout_s, AssociationEndReason::kTrackTimeout, events);
     tracks_.erase(id);
+    resets_.erase(id);
   }
 }
 

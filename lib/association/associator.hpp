@@ -91,14 +91,16 @@ enum class AssociationEndReason {
   kOtherFlightWins,          ///< ... and another flight now has more votes (target swap)
   kFlightTakenByOtherTrack,  ///< another radar track reached a higher TMP for the flight
   kTrackTimeout,             ///< the radar track was not seen for track_timeout_s
+  kIdentityUncertain,        ///< the tracker could not tell this track from another (identity_reset)
 };
-inline constexpr int kAssociationEndReasons = 5;
+inline constexpr int kAssociationEndReasons = 6;
 inline constexpr EnumName<AssociationEndReason> kAssociationEndReasonNames[] = {
     {AssociationEndReason::kNone, "none"},
     {AssociationEndReason::kTmpBelowThreshold, "tmp_below_threshold"},
     {AssociationEndReason::kOtherFlightWins, "other_flight_wins"},
     {AssociationEndReason::kFlightTakenByOtherTrack, "flight_taken"},
     {AssociationEndReason::kTrackTimeout, "track_timeout"},
+    {AssociationEndReason::kIdentityUncertain, "identity_uncertain"},
 };
 
 struct AssociationEvent {
@@ -152,6 +154,11 @@ class Associator {
   std::vector<AssociationEvent> add_scan(std::span<const RadarPlot> plots);
   /// Processes every pending plot now, whatever ADS-B has arrived (end of a recording).
   std::vector<AssociationEvent> flush();
+  /// The tracker could not tell radar track `track` from another one at time t (two tracks in one
+  /// gate: a crossing, a possible swap): from its first plot at or after t, the track's votes start
+  /// afresh and its association, if any, ends (kIdentityUncertain) — a swapped track never carries
+  /// the other aircraft's association.
+  void identity_reset(TrackNumber track, Time t);
 
   /// Flight associated with a radar track, if any.
   std::optional<Icao24> flight_of(TrackNumber track) const;
@@ -196,6 +203,7 @@ class Associator {
   std::unordered_map<TrackNumber, Track> tracks_;
   std::unordered_map<Icao24, TrackNumber> owner_;  // flight -> associated track
   std::vector<MatchedPair> pairs_;
+  std::unordered_map<TrackNumber, std::vector<Time>> resets_;  // identity resets not yet applied, sorted
   std::vector<AdsbPoint> gated_;  // scratch
   Time latest_radar_ = -std::numeric_limits<double>::infinity();
   Time processed_until_ = -std::numeric_limits<double>::infinity();

@@ -1,8 +1,10 @@
 #include "eval/published_association.hpp"
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <unordered_map>
+#include <utility>
 
 namespace radreg {
 
@@ -22,7 +24,8 @@ PublishedAssociationScore score_published_association(const SimOutput& sim, cons
     if (!fresh && st.time < it->second) it->second = st.time;
   }
   std::map<TrackNumber, std::map<std::size_t, std::size_t>> truths_of;  // track -> truth -> states
-  std::map<TrackNumber, std::set<Icao24>> flights_of;                   // track -> published flights
+  std::map<std::pair<TrackNumber, Icao24>, std::map<std::size_t, std::size_t>> pair_truths;  // pair -> truth -> states
+  std::map<std::pair<TrackNumber, Icao24>, std::pair<Time, Time>> pair_span;
   std::map<std::size_t, std::size_t> scored_of;                         // truth -> scored states
   std::set<std::size_t> recalled;
   for (const auto& st : states) {
@@ -32,7 +35,10 @@ PublishedAssociationScore score_published_association(const SimOutput& sim, cons
     const bool has_own = own_flight(st.truth, own);
     if (st.associated) {
       ++s.associated;
-      flights_of[st.track].insert(st.icao24);
+      ++pair_truths[{st.track, st.icao24}][st.truth];
+      auto [span, fresh_span] = pair_span.try_emplace({st.track, st.icao24}, st.time, st.time);
+      span->second.first = std::min(span->second.first, st.time);
+      span->second.second = std::max(span->second.second, st.time);
       if (has_own && st.icao24 == own) {
         ++s.correct;
         recalled.insert(st.truth);
@@ -47,16 +53,29 @@ PublishedAssociationScore score_published_association(const SimOutput& sim, cons
   }
   s.state_precision = s.associated ? static_cast<double>(s.correct) / static_cast<double>(s.associated) : 1.0;
   s.state_recall = s.cooperative_states ? static_cast<double>(s.correct_cooperative) / static_cast<double>(s.cooperative_states) : 0.0;
-  for (const auto& [track, flights] : flights_of) {
+  auto majority_of = [](const std::map<std::size_t, std::size_t>& counts) {
     std::size_t majority = kNoTruth, best = 0;
-    for (const auto& [truth, n] : truths_of[track])
+    for (const auto& [truth, n] : counts)
       if (n > best) best = n, majority = truth;
+    return majority;
+  };
+  std::set<TrackNumber> associated_tracks;
+  for (const auto& [pair, counts] : pair_truths) {
+    ++s.pairs;
     Icao24 own = 0;
-    const bool has_own = own_flight(majority, own);
-    for (Icao24 f : flights) {
-      ++s.pairs;
-      if (has_own && f == own) ++s.correct_pairs;
+    const std::size_t majority = majority_of(counts);
+    if (own_flight(majority, own) && pair.second == own) {
+      ++s.correct_pairs;
+    } else {
+      std::size_t n = 0;
+      for (const auto& [truth, k] : counts) n += k;
+      const auto& span = pair_span.at(pair);
+      s.wrong_pairs.push_back({pair.first, pair.second, majority, n, span.first, span.second});
     }
+    associated_tracks.insert(pair.first);
+  }
+  for (TrackNumber track : associated_tracks) {
+    const std::size_t majority = majority_of(truths_of[track]);
     if (majority == kNoTruth) ++s.false_associated;
     else if (majority < sim.flights.size() && !sim.flights[majority].cooperative) ++s.non_cooperative_associated;
   }

@@ -41,7 +41,8 @@ Tracker::Slot Tracker::allocate() {
   } else {
     s = static_cast<Slot>(slots_.size());
     slots_.emplace_back(Track{0, NumberOwner::kRadar, false, 0, false, CvFilter(cfg_.association),
-                              TrackFilter(cfg_.filter), {}, 0.0, 0.0, 0.0, false, 0, 0});
+                              TrackFilter(cfg_.filter), {}, 0.0, 0.0, 0.0, false, 0, 0,
+                              -std::numeric_limits<double>::infinity()});
     used_.push_back(false);
   }
   used_[s] = true;
@@ -83,6 +84,7 @@ void Tracker::start(Track& tr, const Measurement& m, const RadarPlot& plot) {
   tr.has_address = plot.has_address;
   tr.address = plot.has_address ? plot.address : 0;
   tr.plots = 1;
+  tr.identity_doubt = -std::numeric_limits<double>::infinity();
 }
 
 bool Tracker::update(Track& tr, const Measurement& m, const RadarPlot& plot) {
@@ -312,12 +314,14 @@ TrackUpdate Tracker::on_own(const RadarPlot& plot, const Measurement& m) {
   Slot best_conf = kNone, best_tent = kNone;
   double nis_conf = std::numeric_limits<double>::infinity(), nis_tent = nis_conf;
   bool gated_recent = false;
+  gated_confirmed_.clear();
   for (Slot s : active_) {
     const Track& tr = slots_[s];
     if (tr.numbered) continue;
     if (plot.has_address && tr.has_address && plot.address != tr.address) continue;
     const double nis = gate_nis(tr, m, c, gate);
     if (nis < 0.0) continue;
+    if (tr.confirmed) gated_confirmed_.push_back(s);
     if (m.time - tr.last_update < open_after) {
       gated_recent = true;
       continue;
@@ -328,6 +332,16 @@ TrackUpdate Tracker::on_own(const RadarPlot& plot, const Measurement& m) {
       if (key < nis_conf) nis_conf = key, best_conf = s;
     } else if (key < nis_tent) {
       nis_tent = key, best_tent = s;
+    }
+  }
+  if (gated_confirmed_.size() >= 2) {
+    // a plot two confirmed tracks could take (a crossing, close traffic): from here the tracks
+    // may have swapped aircraft — whatever the assignment, their associations start afresh
+    ++stats_.identity_doubts;
+    for (Slot s : gated_confirmed_) {
+      Track& tr = slots_[s];
+      tr.identity_doubt = m.time;
+      doubts_.emplace_back(tr.number, m.time);
     }
   }
   Slot chosen = best_conf != kNone ? best_conf : best_tent;
@@ -349,6 +363,13 @@ TrackUpdate Tracker::on_own(const RadarPlot& plot, const Measurement& m) {
       chosen = found;
       manoeuvre = true;
       ++stats_.manoeuvre_gated;
+      // outside every normal gate: a manoeuvre, or another aircraft where this one's plots end
+      // (a track that jumps to a new aircraft would carry the old one's association)
+      Track& tr = slots_[found];
+      if (!(plot.has_address && tr.has_address)) {  // (the same address: the same aircraft)
+        tr.identity_doubt = m.time;
+        doubts_.emplace_back(tr.number, m.time);
+      }
     }
   }
   if (chosen == kNone) {

@@ -33,7 +33,9 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "tracking/deleter.hpp"
@@ -122,6 +124,9 @@ struct Track {
   bool has_address = false;           ///< a Mode S address seen on its plots
   Icao24 address = 0;
   std::uint32_t plots = 0;
+  /// Own tracks: the data time of the last plot that fell in this track's gate and another
+  /// confirmed track's (a crossing: which track is which aircraft is in doubt from then on).
+  Time identity_doubt = -std::numeric_limits<double>::infinity();
 };
 
 enum class TrackOutcome {
@@ -158,6 +163,7 @@ struct TrackerStats {
   std::uint64_t numbered_deleted = 0; ///< numbered tracks deleted by the timeout
   std::uint64_t address_conflicts = 0;///< a plot's Mode S address differs from its track's
   std::uint64_t manoeuvre_gated = 0;  ///< plots taken by a confirmed track's manoeuvre gate
+  std::uint64_t identity_doubts = 0;  ///< plots in the gates of two or more confirmed own tracks
 };
 
 class Tracker {
@@ -181,6 +187,14 @@ class Tracker {
   void drain_deleted(F&& fn) {
     for (TrackNumber n : deleted_) fn(n);
     deleted_.clear();
+  }
+  /// Calls fn(number, time) for each confirmed track whose identity came in doubt since the last
+  /// call (Track::identity_doubt): its association, built on plots that may have been another
+  /// aircraft's, must start afresh (Associator::identity_reset).
+  template <class F>
+  void drain_identity_doubts(F&& fn) {
+    for (const auto& [n, t] : doubts_) fn(n, t);
+    doubts_.clear();
   }
 
  private:
@@ -229,6 +243,8 @@ class Tracker {
   std::unordered_map<TrackNumber, Time> retired_;
   Time last_retired_sweep_ = -1e300;
   std::vector<TrackNumber> deleted_;
+  std::vector<std::pair<TrackNumber, Time>> doubts_;
+  std::vector<Slot> gated_confirmed_;  // scratch of on_own
   std::size_t live_ = 0, tentative_ = 0;
   TrackNumber next_own_ = 0;
   Time last_advance_ = -1e300;

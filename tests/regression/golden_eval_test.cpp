@@ -5,12 +5,12 @@
 // rewrites them (then `git diff tests/data/golden` shows what changed, and the commit says why).
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 
 #include "json_tolerance.hpp"
+#include "run_command.hpp"
 
 namespace {
 
@@ -26,24 +26,13 @@ const std::vector<FieldRule>& rules() {
   return r;
 }
 
-std::string run(const std::string& cmd) {
-  std::string out;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return out;
-  char buf[65536];
-  for (std::size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
-  const int st = pclose(p);
-  if (st != 0) return "";
-  return out;
-}
-
 class GoldenEval : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(GoldenEval, MatchesTheStoredOutput) {
   const std::string name = GetParam();
   const std::string scenario = std::string(RADREG_TEST_DATA) + "/scenarios/" + name + ".json";
   const std::string golden_path = std::string(RADREG_TEST_DATA) + "/golden/" + name + ".json";
-  const std::string text = run(std::string(RADREG_EVAL) + " --scenario " + scenario + " --json 2>/dev/null");
+  const std::string text = radreg::test::run_command(std::string(RADREG_EVAL) + " --scenario " + scenario + " --json 2>/dev/null");
   ASSERT_FALSE(text.empty()) << "radreg-eval failed on " << scenario;
   const nlohmann::json actual = nlohmann::json::parse(text);
   if (const char* u = std::getenv("RADREG_UPDATE_GOLDEN"); u && std::string(u) == "1") {

@@ -13,6 +13,12 @@
 
 namespace radreg {
 
+std::string hex24(Icao24 a) {
+  char b[16];
+  std::snprintf(b, sizeof b, "%06x", static_cast<unsigned>(a & 0xffffffu));
+  return b;
+}
+
 namespace {
 
 std::string fmt(const char* f, double v) {
@@ -27,11 +33,6 @@ std::string sig(double v, int digits = 4) {
 }
 std::string pct(double v) { return fmt("%.2f %%", 100.0 * v); }
 
-std::string hex24(Icao24 a) {
-  char b[16];
-  std::snprintf(b, sizeof b, "%06x", static_cast<unsigned>(a & 0xffffffu));
-  return b;
-}
 
 std::string xml_escape(const std::string& s) {
   std::string o;

@@ -31,6 +31,9 @@
 
 namespace radreg {
 
+/// A 24-bit address as six hex digits.
+std::string hex24(Icao24 a);
+
 struct EvalReportOptions {
   /// Associator configuration; default: AssociatorConfig{} with the gate's scan period set to
   /// the scenario radar's (what radregd does for a radar with default settings).

@@ -107,13 +107,23 @@ json tracking_json(const TrackingScore& t) {
                                   {"max", t.initiation_delay_max_s}, {"initiated", t.initiated}}}};
 }
 
+json wrong_pairs_json(const std::vector<WrongPair>& wrong) {
+  json out = json::array();
+  for (const auto& w : wrong)
+    out.push_back({{"track", w.track}, {"flight", hex24(w.flight)}, {"states", w.states},
+                   {"truth", w.truth == kNoTruth ? json("false plots") : json(w.truth)},
+                   {"first_s", w.first}, {"last_s", w.last}});
+  return out;
+}
+
 json association_json(const PublishedAssociationScore& a) {
   return {{"per_state", {{"precision", a.state_precision}, {"recall", a.state_recall}, {"associated", a.associated},
                          {"correct", a.correct}, {"cooperative_states", a.cooperative_states}}},
           {"per_track", {{"precision", a.track_precision}, {"recall", a.track_recall}, {"pairs", a.pairs},
                          {"correct_pairs", a.correct_pairs}, {"eligible", a.eligible_truths}, {"recalled", a.recalled_truths}}},
           {"non_cooperative_tracks_associated", a.non_cooperative_associated},
-          {"false_tracks_associated", a.false_associated}};
+          {"false_tracks_associated", a.false_associated},
+          {"wrong_pairs", wrong_pairs_json(a.wrong_pairs)}};
 }
 
 json tracker_json(const TrackerStats& s) {
@@ -121,7 +131,9 @@ json tracker_json(const TrackerStats& s) {
           {"tentative_started", s.tentative_started}, {"confirmed", s.confirmed},
           {"own_deleted", s.own_deleted},          {"tentative_failed", s.tentative_failed},
           {"duplicates", s.duplicates},            {"tentative_capped", s.capped},
-          {"address_conflicts", s.address_conflicts}};
+          {"address_conflicts", s.address_conflicts},
+          {"manoeuvre_gated", s.manoeuvre_gated},
+          {"identity_doubts", s.identity_doubts}};
 }
 
 std::string fixed(double v, int prec) {

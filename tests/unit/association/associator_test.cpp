@@ -373,3 +373,51 @@ TEST(Associator, StateMemoryAndBookkeeping) {
     }
   }
 }
+
+TEST(Associator, AnIdentityResetEndsTheAssociationAndRestartsTheVotes) {
+  using V = Eigen::Vector3d;
+  // Track 1 follows P, then at s = 600 the radar track swaps onto Q (as above); the tracker saw
+  // the swap coming (two tracks in one gate) and says so at s = 600.
+  SceneTarget swap{1, 0xb00001, straight(V(-100e3, 30e3, 9000), V(220, 0, 0))};
+  swap.swap_to = straight(V(-100e3, 50e3, 9000), V(220, 0, 0));
+  swap.swap_icao24 = 0xb00002;
+  swap.switch_s = 600.0;
+  SceneTarget q{900, 0xb00002, straight(V(-100e3, 50e3, 9000), V(220, 0, 0))};
+  q.radar = false;
+  SceneConfig c;
+  c.duration_s = 1200.0;
+  const Scene sc = make_scene({swap, q}, c);
+  Associator a(RadarFrame(c.site), {});
+  a.identity_reset(1, c.t0 + 600.0);
+  a.identity_reset(1, c.t0 + 600.0 + 4.0);  // a crossing lasts a few scans: every doubt counts
+  std::vector<AssociationEvent> events;
+  std::size_t ai = 0;
+  for (std::size_t pi = 0; pi < sc.plots.size();) {
+    const Time end = sc.plots[pi].time + 4.0;
+    while (ai < sc.adsb.size() && sc.adsb[ai].time <= end) a.add_adsb(sc.adsb[ai++]);
+    std::vector<RadarPlot> scan;
+    while (pi < sc.plots.size() && sc.plots[pi].time < end) scan.push_back(sc.plots[pi++]);
+    for (auto& e : a.add_scan(scan)) events.push_back(e);
+  }
+  for (auto& e : a.flush()) events.push_back(e);
+  const AssociationEvent* ended = nullptr;
+  const AssociationEvent* restarted = nullptr;
+  for (const auto& e : events) {
+    if (e.track != 1) continue;
+    if (e.kind == AssociationEventKind::kEnded && e.icao24 == 0xb00001 && !ended) ended = &e;
+    if (e.kind == AssociationEventKind::kStarted && e.icao24 == 0xb00002 && !restarted) restarted = &e;
+  }
+  // P's association ends at the first plot at or after the doubt, not when the votes run out
+  ASSERT_TRUE(ended);
+  EXPECT_EQ(ended->reason, AssociationEndReason::kIdentityUncertain);
+  EXPECT_GE(ended->time, c.t0 + 600.0);
+  EXPECT_LT(ended->time, c.t0 + 600.0 + 4.0);
+  // Q is associated on the fresh votes alone, after the second doubt
+  ASSERT_TRUE(restarted);
+  EXPECT_GT(restarted->time, c.t0 + 604.0);
+  // no other association in between: P never comes back
+  for (const auto& e : events)
+    if (e.track == 1 && e.kind == AssociationEventKind::kStarted && e.time > c.t0 + 600.0) {
+      EXPECT_EQ(e.icao24, 0xb00002u);
+    }
+}

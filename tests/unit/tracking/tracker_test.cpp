@@ -286,6 +286,74 @@ TEST(Tracker, TentativeTracksAreBoundedAndCounted) {
   EXPECT_GT(tracker.stats().capped, 1800u);
 }
 
+/// Feeds one untracked, noise-free plot per aircraft per scan (each at its beam time) and returns
+/// the output numbers of the confirmed tracks whose identity came in doubt, with the times.
+std::vector<std::pair<TrackNumber, Time>> doubts_of(Tracker& tracker, const std::vector<Target>& tg, int scans,
+                                                    std::mt19937_64& rng) {
+  std::vector<std::pair<TrackNumber, Time>> doubts;
+  for (int scan = 0; scan < scans; ++scan) {
+    std::vector<Plot> plots = scan_plots(scan, tg, 1.0, 0, rng);
+    for (const Plot& p : plots) {
+      tracker.on_plot(untracked(), Measurement{p.t, p.z, kNoise});
+      tracker.drain_identity_doubts([&](TrackNumber n, Time t) { doubts.emplace_back(n, t); });
+    }
+  }
+  return doubts;
+}
+
+TEST(Tracker, TwoTracksInOneGateAreBothInDoubt) {
+  // two aircraft crossing at right angles at (0, 100 km) at t = 100 s: around the crossing a plot
+  // falls in both tracks' gates, and neither association can be trusted from then on
+  const std::vector<Target> crossing = {
+      {{-20e3, 100e3, 9000.0}, {200.0, 0.0, 0.0}, 1e9},
+      {{0.0, 80e3, 9000.0}, {0.0, 200.0, 0.0}, 1e9},
+  };
+  Tracker tracker(own_config({3, 4}, 5));
+  std::mt19937_64 rng(11);
+  const auto doubts = doubts_of(tracker, crossing, 50, rng);
+  ASSERT_FALSE(doubts.empty());
+  std::set<TrackNumber> numbers;
+  for (const auto& [n, t] : doubts) {
+    numbers.insert(n);
+    EXPECT_NEAR(t, 100.0, 30.0);  // only around the crossing
+  }
+  EXPECT_EQ(numbers.size(), 2u);
+  EXPECT_GE(tracker.stats().identity_doubts, 1u);
+
+  // the same two aircraft 20 km apart never cross: no doubt
+  const std::vector<Target> apart = {
+      {{-20e3, 100e3, 9000.0}, {200.0, 0.0, 0.0}, 1e9},
+      {{0.0, 60e3, 9000.0}, {200.0, 0.0, 0.0}, 1e9},
+  };
+  Tracker quiet(own_config({3, 4}, 5));
+  EXPECT_TRUE(doubts_of(quiet, apart, 50, rng).empty());
+}
+
+TEST(Tracker, ATrackThatJumpsToAnotherAircraftIsInDoubt) {
+  // aircraft A's plots end at t = 100 s, where B's begin, B flying 45° off A's heading: its
+  // plots reach A's track only through the manoeuvre gate — a jump to another aircraft as far as
+  // the tracker can tell (or a sharp turn), so the track's identity is in doubt
+  const double vb = 200.0 / std::numbers::sqrt2;
+  const std::vector<Target> tg = {
+      {{-20e3, 100e3, 9000.0}, {200.0, 0.0, 0.0}, 100.0},
+      {{-100.0 * vb, 100e3 - 100.0 * vb, 9000.0}, {vb, vb, 0.0}, 1e9},
+  };
+  // B exists only from t ≈ 100 s on (before that it is "not detected": start it late)
+  Tracker tracker(own_config({3, 4}, 5));
+  std::mt19937_64 rng(12);
+  std::vector<std::pair<TrackNumber, Time>> doubts;
+  for (int scan = 0; scan < 40; ++scan) {
+    for (const Plot& p : scan_plots(scan, tg, 1.0, 0, rng)) {
+      if (p.target == 1 && p.t <= 100.0) continue;
+      tracker.on_plot(untracked(), Measurement{p.t, p.z, kNoise});
+      tracker.drain_identity_doubts([&](TrackNumber n, Time t) { doubts.emplace_back(n, t); });
+    }
+  }
+  EXPECT_GE(tracker.stats().manoeuvre_gated, 1u);
+  ASSERT_FALSE(doubts.empty());
+  for (const auto& d : doubts) EXPECT_GT(d.second, 100.0);
+}
+
 TEST(Tracker, RadarNumbersStartTracksAtOnceAndRenumberingIsFollowed) {
   TrackerConfig cfg;
   cfg.scan_period_s = kScan;
