@@ -44,6 +44,8 @@ enum class Counter : std::uint16_t {
   kAssociationEndedFirst,  // association.ended.<reason>, AssociationEndReason order from kTmpBelowThreshold
   kAssociationEndedLast = kAssociationEndedFirst + kAssociationEndReasons - 2,
   kAssociationInboxDropped,
+  kAssociationAddressDisagreements,
+  kAssociationAddressOutOfGate,
   kStateSaved,
   kStateSaveErrors,
   kStateRestored,
@@ -107,6 +109,8 @@ constexpr CounterNameTable make_counter_names() {
     t.set(association_ended(r.value), "association.ended.", r.name);
   }
   t.set(Counter::kAssociationInboxDropped, "association.inbox_dropped");
+  t.set(Counter::kAssociationAddressDisagreements, "association.address_disagreements");
+  t.set(Counter::kAssociationAddressOutOfGate, "association.address_out_of_gate");
   t.set(Counter::kStateSaved, "state.saved");
   t.set(Counter::kStateSaveErrors, "state.save_errors");
   t.set(Counter::kStateRestored, "state.restored");

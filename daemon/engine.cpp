@@ -221,6 +221,8 @@ void RadarEngine::drain_inbox() {
   while (ia < adsb.size()) associator_.add_adsb(adsb[ia++]);
   count(associator_.add_scan({}));
   for (auto& mp : associator_.take_matched_pairs()) pairs_.push_back(std::move(mp));
+  address_disagreements_.store(associator_.stats().address_disagreements, std::memory_order_relaxed);
+  address_out_of_gate_.store(associator_.stats().address_out_of_gate, std::memory_order_relaxed);
   if (!pairs_.empty()) {
     const Time newest = pairs_.back().time;
     while (!pairs_.empty() && (pairs_.size() > bias_cfg_.max_window_plots || pairs_.front().time < newest - bias_cfg_.window_s))

@@ -111,6 +111,10 @@ class RadarEngine {
   std::uint64_t associations_ended(AssociationEndReason r) const {
     return assoc_ended_[static_cast<std::size_t>(r)].load(std::memory_order_relaxed);
   }
+  /// Plots whose Mode S address the clustering contradicted, and whose address's ADS-B was not
+  /// in the gate (Associator::address_vote; updated by the worker).
+  std::uint64_t address_disagreements() const { return address_disagreements_.load(std::memory_order_relaxed); }
+  std::uint64_t address_out_of_gate() const { return address_out_of_gate_.load(std::memory_order_relaxed); }
   /// Newest plot time seen (data clock of this radar), 0 if none.
   Time latest_time() const { return latest_time_.load(std::memory_order_relaxed); }
   Time latest_adsb_time() const { return latest_adsb_.load(std::memory_order_relaxed); }
@@ -145,6 +149,7 @@ class RadarEngine {
   std::atomic<std::size_t> new_plots_{0};
   std::atomic<std::uint64_t> inbox_dropped_{0};
   std::atomic<std::uint64_t> assoc_started_{0};
+  std::atomic<std::uint64_t> address_disagreements_{0}, address_out_of_gate_{0};
   std::array<std::atomic<std::uint64_t>, kAssociationEndReasons> assoc_ended_{};
   void count(const std::vector<AssociationEvent>& events);
 

@@ -194,15 +194,19 @@ void Service::publish_status() {
   s.time_unix_s(now);
   s.uptime_s(std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count());
   // the counters the engines keep themselves, summed over the radars
-  std::uint64_t started = 0, dropped = 0;
+  std::uint64_t started = 0, dropped = 0, disagree = 0, out_of_gate = 0;
   std::array<std::uint64_t, kAssociationEndReasons> ended{};
   for (auto& [id, radar] : radars_) {
     started += radar->engine->associations_started();
     dropped += radar->engine->inbox_dropped();
+    disagree += radar->engine->address_disagreements();
+    out_of_gate += radar->engine->address_out_of_gate();
     for (int k = 1; k < kAssociationEndReasons; ++k)
       ended[static_cast<std::size_t>(k)] += radar->engine->associations_ended(static_cast<AssociationEndReason>(k));
   }
   counters_.set(Counter::kAssociationStarted, started);
+  counters_.set(Counter::kAssociationAddressDisagreements, disagree);
+  counters_.set(Counter::kAssociationAddressOutOfGate, out_of_gate);
   TrackerStats ts;
   for (auto& [id, radar] : radars_) {
     const TrackerStats t = radar->engine->tracker_stats();

@@ -92,8 +92,9 @@ void Associator::process_plot(const RadarPlot& p, std::vector<AssociationEvent>&
   const RadarHeight h = radar_height(p, enu, frame_, config_.gate);
   gated_.clear();
   gate_.query(p.time, enu, h, gated_);
-  const Vote v = vote(enu, gated_, config_.cluster);
+  Vote v = vote(enu, gated_, config_.cluster);
   if (v.flights_in_gate >= 2) ++stats_.clusterings;
+  if (p.has_address) v = address_vote(p, v);
   switch (v.kind) {
     case VoteKind::kVote: ++stats_.votes; break;
     case VoteKind::kAmbiguous: ++stats_.ambiguous; break;
@@ -179,6 +180,34 @@ void Associator::end(TrackNumber id, Track& tr, Time t, AssociationEndReason why
                     tr.window.votes(j), tr.window.denominator()});
   owner_.erase(j);
   tr.flight.reset();
+}
+
+Vote Associator::address_vote(const RadarPlot& p, Vote v) {
+  // A Mode S reply names the aircraft: among the gated flights only that address can get the
+  // vote — validated by the gate (its ADS-B must be there) and by the TMP over the window.
+  bool in_gate = false;
+  for (const auto& g : gated_) in_gate = in_gate || g.icao24 == p.address;
+  if (in_gate) {
+    if (v.kind == VoteKind::kVote && v.icao24 == p.address) {
+      ++stats_.address_agreements;
+      return v;
+    }
+    if (v.kind == VoteKind::kVote) ++stats_.address_disagreements;  // the clustering chose another flight
+    else ++stats_.address_decided;                                    // the clustering could not choose
+    v.kind = VoteKind::kVote;
+    v.icao24 = p.address;
+    return v;
+  }
+  // the address's ADS-B is not in the gate: a lying position, a garbled address or a jump: no
+  // vote by address; and a vote for another flight contradicts the reply: no vote at all
+  if (!adsb_.points(p.address, p.time - config_.gate.scan_period_s, p.time + config_.gate.scan_period_s).empty())
+    ++stats_.address_out_of_gate;
+  if (v.kind == VoteKind::kVote) {
+    ++stats_.address_disagreements;
+    v.kind = VoteKind::kAmbiguous;
+    v.icao24 = 0;
+  }
+  return v;
 }
 
 void Associator::identity_reset(TrackNumber track, Time t) {

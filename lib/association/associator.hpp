@@ -140,6 +140,11 @@ struct AssociatorStats {
   std::size_t clusterings = 0;          ///< K-Medoids runs (K >= 2)
   std::size_t pairs_emitted = 0;
   std::size_t pairs_unsynced = 0;       ///< associated votes whose ADS-B could not be synced
+  // plots with a Mode S address (the vote goes only to that address's flight, when in the gate)
+  std::size_t address_agreements = 0;   ///< the clustering voted for the plot's address
+  std::size_t address_decided = 0;      ///< the clustering could not choose; the address did
+  std::size_t address_disagreements = 0;///< the clustering voted for another flight (overruled)
+  std::size_t address_out_of_gate = 0;  ///< the address's ADS-B is elsewhere: no vote by address
   std::size_t pending_plots = 0, gate_points = 0, adsb_flights = 0, tracks = 0;
 };
 
@@ -189,6 +194,7 @@ class Associator {
   std::vector<AssociationEvent> process(bool all);
   void process_plot(const RadarPlot& p, std::vector<AssociationEvent>& events);
   void decide(TrackNumber id, Track& tr, Time t, std::vector<AssociationEvent>& events);
+  Vote address_vote(const RadarPlot& p, Vote v);
   void end(TrackNumber id, Track& tr, Time t, AssociationEndReason why,
            std::vector<AssociationEvent>& events);
   void start(TrackNumber id, Track& tr, Icao24 f, Time t, std::vector<AssociationEvent>& events);

@@ -194,7 +194,9 @@ nlohmann::json association_json(const EvalReport& r) {
   const AssociatorStats& st = r.association.stats;
   j["stats"] = {{"plots_processed", st.plots_processed}, {"votes", st.votes},
                 {"ambiguous", st.ambiguous},             {"no_candidate", st.no_candidate},
-                {"clusterings", st.clusterings},         {"pairs_unsynced", st.pairs_unsynced}};
+                {"clusterings", st.clusterings},         {"pairs_unsynced", st.pairs_unsynced},
+                {"address_agreements", st.address_agreements}, {"address_decided", st.address_decided},
+                {"address_disagreements", st.address_disagreements}, {"address_out_of_gate", st.address_out_of_gate}};
   return j;
 }
 

@@ -115,6 +115,8 @@ OfflineRun run_offline(const SimOutput& sim, std::size_t radar, const DaemonConf
   }
   out.final_pairs = engine.window_pairs();
   out.tracker = engine.tracker_stats_now();
+  out.address_disagreements = engine.address_disagreements();
+  out.address_out_of_gate = engine.address_out_of_gate();
   return out;
 }
 

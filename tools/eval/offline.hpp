@@ -41,6 +41,7 @@ struct OfflineRun {
   std::vector<WorkerResult> attempts;  ///< every estimation attempt (accepted or not), without reports
   std::vector<MatchedPair> final_pairs;  ///< the window at the end (the error model's data)
   TrackerStats tracker;
+  std::uint64_t address_disagreements = 0, address_out_of_gate = 0;  ///< the associator's (Mode S)
   double bias_seconds = 0.0;           ///< CPU time of the estimation
   std::size_t bias_runs = 0;
   std::size_t max_tracks_in_window = 0;

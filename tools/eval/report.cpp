@@ -223,7 +223,11 @@ json radar_report(const Scenario& sc, const SimOutput& sim, std::size_t radar, c
       }
       m["tracking"] = tracking_json(score_tracking(sim, radar, r.run.states));
       m["association"] = association_json(score_published_association(sim, r.run.states, settle));
-      if (!r.from_recording) m["tracker"] = tracker_json(r.run.tracker);
+      if (!r.from_recording) {
+        m["tracker"] = tracker_json(r.run.tracker);
+        m["association"]["address_disagreements"] = r.run.address_disagreements;
+        m["association"]["address_out_of_gate"] = r.run.address_out_of_gate;
+      }
     }
     j["methods"][r.method.name] = m;
     j["method_order"].push_back(r.method.name);

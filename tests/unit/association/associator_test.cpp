@@ -421,3 +421,49 @@ TEST(Associator, AnIdentityResetEndsTheAssociationAndRestartsTheVotes) {
       EXPECT_EQ(e.icao24, 0xb00002u);
     }
 }
+
+TEST(Associator, TheModeSAddressDecidesInTheGateAndIsNeverTrustedOutsideIt) {
+  // A and B fly side by side 300 m apart from the start (a formation: the clustering alone
+  // cannot tell them apart), and the radar's plots carry their Mode S addresses: the address
+  // decides every vote, both tracks are associated at once and never swapped.
+  using V = Eigen::Vector3d;
+  std::vector<SceneTarget> t{{1, kA, straight(V(-100e3, 40e3, 9000), V(220, 0, 0))},
+                             {2, kB, straight(V(-100e3, 40.3e3, 9000), V(220, 0, 0))},
+                             {3, kC, straight(V(50e3, -60e3, 7000), V(0, 200, 0))}};
+  SceneConfig c;
+  c.duration_s = 600.0;
+  c.radar_offset_m.setZero();
+  c.radar_sigma_m.setConstant(50.0);
+  Scene sc = make_scene(t, c);
+  for (auto& p : sc.plots) {
+    p.has_address = true;
+    p.address = *sc.truth.at(p.track_number);
+  }
+  {
+    const auto run = associate_recording(RadarFrame(c.site), {}, sc.plots, sc.adsb);
+    AssociationTimeline tl;
+    tl.apply(run.events);
+    for (TrackNumber tr : {1u, 2u, 3u}) {
+      ASSERT_EQ(tl.intervals(tr).size(), 1u) << "track " << tr;
+      EXPECT_EQ(tl.intervals(tr)[0].icao24, *sc.truth.at(tr));
+      EXPECT_LT(tl.intervals(tr)[0].begin, c.t0 + 100.0);
+    }
+    EXPECT_GT(run.stats.address_decided, 20u);  // the formation's ambiguous clusters
+    EXPECT_EQ(run.stats.address_out_of_gate, 0u);
+  }
+  // Track 3's replies now carry A's address (a garbled or forged reply, or an aircraft whose
+  // ADS-B lies 100 km away): A's ADS-B is never in track 3's gate, so the address gives no vote
+  // and contradicts C's: track 3 is never associated, and every such plot is counted.
+  for (auto& p : sc.plots)
+    if (p.track_number == 3) p.address = kA;
+  const auto run = associate_recording(RadarFrame(c.site), {}, sc.plots, sc.adsb);
+  AssociationTimeline tl;
+  tl.apply(run.events);
+  EXPECT_TRUE(tl.intervals(3).empty());
+  std::size_t plots3 = 0;
+  for (const auto& p : sc.plots) plots3 += p.track_number == 3;
+  EXPECT_GE(run.stats.address_out_of_gate, plots3 * 9 / 10);
+  EXPECT_GE(run.stats.address_disagreements, plots3 * 9 / 10);  // C's votes overruled
+  ASSERT_EQ(tl.intervals(1).size(), 1u);
+  EXPECT_EQ(tl.intervals(1)[0].icao24, kA);
+}
