@@ -36,6 +36,10 @@ enum class Counter : std::uint16_t {
   kTrackAddressConflict,
   kTrackManoeuvreGated,
   kTrackIdentityDoubts,
+  kTrackCapped,
+  kTrackEnded,
+  kTrackUnregisterErrors,
+  kTrackWriteRefused,
   kBiasPublished,
   kBiasAttempts,
   kBiasRejectedByGuard,
@@ -99,6 +103,10 @@ constexpr CounterNameTable make_counter_names() {
   t.set(Counter::kTrackAddressConflict, "track.address_conflicts");
   t.set(Counter::kTrackManoeuvreGated, "track.manoeuvre_gated");
   t.set(Counter::kTrackIdentityDoubts, "track.identity_doubts");
+  t.set(Counter::kTrackCapped, "track.capped");
+  t.set(Counter::kTrackEnded, "track.ended");
+  t.set(Counter::kTrackUnregisterErrors, "track.unregister_errors");
+  t.set(Counter::kTrackWriteRefused, "track.write_refused");
   t.set(Counter::kBiasPublished, "bias.published");
   t.set(Counter::kBiasAttempts, "bias.attempts");
   t.set(Counter::kBiasRejectedByGuard, "bias.rejected_by_guard");

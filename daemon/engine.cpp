@@ -112,7 +112,7 @@ PlotOutcome RadarEngine::on_plot(const RadarPlot& p, FilteredTrack& out, Reject&
   if (p.time > latest_time_.load(std::memory_order_relaxed)) latest_time_.store(p.time, std::memory_order_relaxed);
 
   const TrackUpdate u = tracker_.on_plot(p, Measurement{c.time, c.polar, noise_for(p, snap->noise)});
-  tracker_.drain_deleted([](TrackNumber) {});
+  tracker_.drain_deleted([this](TrackNumber n) { ended_.push_back(n); });
   tracker_.drain_identity_doubts([this](TrackNumber n, Time t) {
     std::lock_guard lk(inbox_mu_);
     if (inbox_doubts_.size() < bias_cfg_.max_window_plots) inbox_doubts_.emplace_back(n, t);

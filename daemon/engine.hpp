@@ -76,6 +76,13 @@ class RadarEngine {
 
   /// Hot path: tracks and filters one validated plot (see PlotOutcome).
   PlotOutcome on_plot(const RadarPlot& p, FilteredTrack& out, Reject& reject);
+  /// Calls fn(output number) for each published track deleted since the last call (hot-path
+  /// thread: after on_plot), so that its DDS instance can be disposed.
+  template <class F>
+  void drain_ended(F&& fn) {
+    for (TrackNumber n : ended_) fn(n);
+    ended_.clear();
+  }
   /// The matched pairs of the sliding window (worker thread only: a copy).
   std::vector<MatchedPair> window_pairs() const { return {pairs_.begin(), pairs_.end()}; }
   /// The tracker's counts now (hot-path thread only, e.g. offline).
@@ -145,6 +152,7 @@ class RadarEngine {
   mutable std::mutex inbox_mu_;
   std::vector<RadarPlot> inbox_plots_;
   std::vector<AdsbReport> inbox_adsb_;
+  std::vector<TrackNumber> ended_;  // hot path: deleted published tracks not yet drained
   std::vector<std::pair<TrackNumber, Time>> inbox_doubts_;  // identity doubts for the associator
   std::atomic<std::size_t> new_plots_{0};
   std::atomic<std::uint64_t> inbox_dropped_{0};

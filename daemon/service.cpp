@@ -105,6 +105,7 @@ void Service::on_plot(const msg::RadarPlot& m, double received_unix_s, std::chro
   {
     std::lock_guard lk(it->second->hot_mu);
     outcome = it->second->engine->on_plot(p, ft, r);
+    it->second->engine->drain_ended([&](TrackNumber n) { end_track(p.sensor, n); });
   }
   if (outcome == PlotOutcome::kRefused)
     return reject(plot_rejected(r), r, "plot of sensor " + std::to_string(p.sensor) + " track " + std::to_string(p.track_number));
@@ -116,8 +117,26 @@ void Service::on_plot(const msg::RadarPlot& m, double received_unix_s, std::chro
   }
   thread_local msg::FilteredTrack out;
   dds::to_msg(ft, received_unix_s, out);
-  if (w_track_->write(&out)) counters_.add(Counter::kTrackPublished);
+  if (w_track_->write(&out)) {
+    counters_.add(Counter::kTrackPublished);
+  } else {
+    // e.g. the writer's instance limit: counted and logged, never silent
+    counters_.add(Counter::kTrackWriteRefused);
+    bad_input_log_.warn("track_write_refused", "FilteredTrack of sensor " + std::to_string(p.sensor) + " track " +
+                                                   std::to_string(ft.track_number) + " refused by the DDS writer");
+  }
   latency_.add(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+}
+
+void Service::end_track(SensorId sensor, TrackNumber number) {
+  // the track ended (deleted by the tracker): its instance is unregistered, so the writer frees
+  // it (max_instances bounds the live tracks, not every number ever seen) and, with the default
+  // autodispose_unregistered_instances, readers learn that the track is gone (NOT_ALIVE_DISPOSED)
+  thread_local msg::FilteredTrack key;
+  key.sensor_id(sensor);
+  key.track_number(number);
+  const bool ok = w_track_->unregister_instance(&key, dds::fdds::HANDLE_NIL) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  counters_.add(ok ? Counter::kTrackEnded : Counter::kTrackUnregisterErrors);
 }
 
 void Service::on_adsb(const msg::AdsbReport& m) {
@@ -220,6 +239,7 @@ void Service::publish_status() {
     ts.address_conflicts += t.address_conflicts;
     ts.manoeuvre_gated += t.manoeuvre_gated;
     ts.identity_doubts += t.identity_doubts;
+    ts.track_capped += t.track_capped;
   }
   counters_.set(Counter::kTrackRenumbered, ts.renumbered);
   counters_.set(Counter::kTrackTentative, ts.tentative_started);
@@ -231,6 +251,7 @@ void Service::publish_status() {
   counters_.set(Counter::kTrackAddressConflict, ts.address_conflicts);
   counters_.set(Counter::kTrackManoeuvreGated, ts.manoeuvre_gated);
   counters_.set(Counter::kTrackIdentityDoubts, ts.identity_doubts);
+  counters_.set(Counter::kTrackCapped, ts.track_capped);
   counters_.set(Counter::kAssociationInboxDropped, dropped);
   for (int k = 1; k < kAssociationEndReasons; ++k)
     counters_.set(association_ended(static_cast<AssociationEndReason>(k)), ended[static_cast<std::size_t>(k)]);

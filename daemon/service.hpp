@@ -49,6 +49,7 @@ class Service {
   void note_time(double t);
   void worker_loop();
   void publish_status();
+  void end_track(SensorId sensor, TrackNumber number);
   void reject(Counter c, Reject r, const std::string& detail);
   void restore_state();
   void save_state_now();

@@ -22,6 +22,11 @@ enum class Reject : std::uint8_t {
   kUnknownSensor,   ///< sensor id not in the config
   kOutOfOrder,      ///< older than the track's last update
   kNoTrackNumber,   ///< plot with no radar track number (radreg's own initiation not enabled)
+  kAddress,         ///< a Mode S / ICAO address that does not fit in 24 bits
+  kField,           ///< an enumerated field with no defined meaning (e.g. the elevation source)
+  kModeC,           ///< Mode C height outside the code's range (-1000 ft .. 126 750 ft)
+  kVelocity,        ///< ADS-B velocity infinite or beyond any aircraft's (1500 m/s, 300 m/s up)
+  kIntegrity,       ///< ADS-B NACp or NIC beyond their defined range (0..11)
   kCount
 };
 
@@ -37,6 +42,11 @@ inline constexpr EnumName<Reject> kRejectNames[] = {
     {Reject::kUnknownSensor, "unknown_sensor"},
     {Reject::kOutOfOrder, "out_of_order"},
     {Reject::kNoTrackNumber, "no_track_number"},
+    {Reject::kAddress, "address"},
+    {Reject::kField, "field"},
+    {Reject::kModeC, "mode_c"},
+    {Reject::kVelocity, "velocity"},
+    {Reject::kIntegrity, "integrity"},
 };
 static_assert(std::size(kRejectNames) == static_cast<std::size_t>(Reject::kCount));
 
@@ -47,6 +57,13 @@ struct TimeWindow {
   double max_future_s = 30.0;
   double max_past_s = 600.0;
 };
+
+/// Limits of what a sample can physically be (beyond them a value is corrupt or forged).
+inline constexpr double kMinElevationDeg = -10.0;   ///< no ground radar sees an aircraft 10° below its horizon
+inline constexpr double kModeCMinM = -1000.0 * 0.3048, kModeCMaxM = 126750.0 * 0.3048;  ///< ICAO Annex 10 code range
+inline constexpr double kMaxGroundSpeedMps = 1500.0, kMaxVerticalRateMps = 300.0;
+inline constexpr std::uint8_t kMaxNacp = 11, kMaxNic = 11;
+inline constexpr std::uint32_t kMaxAddress = 0xFFFFFFu;
 
 /// Checks of a radar plot's own fields (not its sensor or track).
 Reject check_plot(const RadarPlot& p, const TimeWindow& w, double max_range_m);

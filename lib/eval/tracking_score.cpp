@@ -202,13 +202,18 @@ TrackingScore score_tracking(const SimOutput& sim, std::size_t radar, const std:
     std::unordered_map<std::size_t, std::vector<const ScoredState*>> on_truth;
     for (const auto& [tn, st] : latest) {
       if (st.time <= t - cfg.coast_scans * T) continue;  // not updated for longer than a display coasts
+      // a track still coasting on an aircraft whose recorded trajectory has ended: the truth is
+      // unknown at t, so the track is neither spurious nor assigned (it is not scored at t)
+      if (st.truth != kNoTruth && st.truth < sim.paths.size() && !sim.paths[st.truth].covers(t)) continue;
       ++N;
       ys.push_back(st.enu_m + (t - st.time) * st.vel_enu_mps);
       if (st.truth != kNoTruth) on_truth[st.truth].push_back(&st);
     }
     for (std::size_t f : seen) {
       const TruthPath& path = sim.paths[f];
-      if (t < first[f] || t > last[f] + T || !path.covers(t)) continue;
+      // a truth is expected from its first plot for as long after its last plot as a track may
+      // coast (else a track's last coasting moments count as spurious: ~0.01 on a clean feed)
+      if (t < first[f] || t > last[f] + cfg.coast_scans * T || !path.covers(t)) continue;
       const Vec3 x = path.position(frame, t);
       if (!in_coverage(R.radar, x)) continue;
       ++J;

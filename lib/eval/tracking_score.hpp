@@ -4,10 +4,12 @@
 // The evaluation grid: one timestamp per scan period, from the radar's first plot to its last.
 // At a timestamp t:
 //   * truths  J(t): the scenario's real flights (not ghosts) in the radar's coverage at t (slant
-//     range <= max_range, elevation >= 0), from their first plot by this radar to one scan after
-//     their last (a flight the radar never saw is not expected to be tracked);
+//     range <= max_range, elevation >= 0), from their first plot by this radar to coast_scans
+//     scans after their last, as long as a track coasts (a flight the radar never saw is not
+//     expected to be tracked);
 //   * tracks  N(t): the published tracks with a state in (t − coast_scans·T, t], their latest state
-//     there (a track is shown, coasting, through missed detections, as a display shows it);
+//     there (a track is shown, coasting, through missed detections, as a display shows it); a
+//     track on an aircraft whose recorded trajectory has ended by t is left out (truth unknown);
 //   * a track is assigned to the truth its latest state is attributed to (ScoredState::truth: the
 //     flight of the plot that made the state; offline the evaluator knows it exactly); a track
 //     fed by a false plot is assigned to none.

@@ -267,6 +267,11 @@ TrackUpdate Tracker::on_numbered(const RadarPlot& plot, const Measurement& m) {
       u.track = &tr;
       return u;
     }
+    if (confirmed_count() >= cfg_.max_tracks) {
+      ++stats_.track_capped;
+      u.outcome = TrackOutcome::kCapped;
+      return u;
+    }
     const Slot s = allocate();
     Track& tr = slots_[s];
     start(tr, m, plot);
@@ -412,6 +417,10 @@ TrackUpdate Tracker::on_own(const RadarPlot& plot, const Measurement& m) {
   if (initiator_.confirms(tr.hits)) {
     // an aircraft, not clutter that happened to line up: its speed is plausible
     if (tr.gate.velocity().head<2>().norm() > cfg_.own.max_speed_mps) return u;
+    if (confirmed_count() >= cfg_.max_tracks) {  // stays tentative (and may fail) while the bound bites
+      ++stats_.track_capped;
+      return u;
+    }
     tr.confirmed = true;
     tr.number = allocate_own_number();
     by_output_[tr.number] = chosen;

@@ -105,6 +105,10 @@ struct TrackerConfig {
   double scan_period_s = 4.0;
   NumberingPolicy numbering = NumberingPolicy::kRadar;
   double track_timeout_s = 60.0;      ///< TimeoutDeleter of numbered tracks
+  /// Confirmed tracks per radar (a flood of fresh track numbers must not grow memory without
+  /// bound): a plot that would start one more is dropped and counted (kCapped, track_capped).
+  /// An ATC radar's tracker holds a few hundred to ~2000 tracks.
+  std::size_t max_tracks = 4000;
   OwnTrackingConfig own;
   RenumberConfig renumber;
 };
@@ -136,7 +140,7 @@ enum class TrackOutcome {
   kConfirmed,    ///< the plot confirmed a tentative own track (published from now on)
   kTentative,    ///< the plot started or updated a tentative own track (not published)
   kDuplicate,    ///< dropped: a second plot for a track already hit this scan
-  kCapped,       ///< dropped: it would start a tentative track beyond max_tentative
+  kCapped,       ///< dropped: it would start a tentative track beyond max_tentative, or a track beyond max_tracks
   kOutOfOrder,   ///< rejected: not newer than the track's state
 };
 
@@ -164,6 +168,7 @@ struct TrackerStats {
   std::uint64_t address_conflicts = 0;///< a plot's Mode S address differs from its track's
   std::uint64_t manoeuvre_gated = 0;  ///< plots taken by a confirmed track's manoeuvre gate
   std::uint64_t identity_doubts = 0;  ///< plots in the gates of two or more confirmed own tracks
+  std::uint64_t track_capped = 0;     ///< plots dropped (or own tracks left tentative) by max_tracks
 };
 
 class Tracker {

@@ -133,7 +133,8 @@ json tracker_json(const TrackerStats& s) {
           {"duplicates", s.duplicates},            {"tentative_capped", s.capped},
           {"address_conflicts", s.address_conflicts},
           {"manoeuvre_gated", s.manoeuvre_gated},
-          {"identity_doubts", s.identity_doubts}};
+          {"identity_doubts", s.identity_doubts},
+          {"track_capped", s.track_capped}};
 }
 
 std::string fixed(double v, int prec) {

@@ -36,6 +36,15 @@ TEST(Validate, RejectsEachBadPlotFieldWithItsReason) {
   EXPECT_EQ(with([](RadarPlot& p) { p.polar.azimuth_deg = -0.1; }), Reject::kAzimuth);
   EXPECT_EQ(with([](RadarPlot& p) { p.polar.azimuth_deg = 359.999; }), Reject::kNone);
   EXPECT_EQ(with([](RadarPlot& p) { p.polar.elevation_deg = 91.0; }), Reject::kElevation);
+  EXPECT_EQ(with([](RadarPlot& p) { p.polar.elevation_deg = -90.0; }), Reject::kElevation);  // 50 km underground
+  EXPECT_EQ(with([](RadarPlot& p) { p.polar.elevation_deg = -0.5; }), Reject::kNone);  // below a hilltop radar's horizon
+  EXPECT_EQ(with([](RadarPlot& p) { p.elevation_source = static_cast<ElevationSource>(3); }), Reject::kField);
+  EXPECT_EQ(with([](RadarPlot& p) { p.has_address = true; p.address = 0x1000000; }), Reject::kAddress);
+  EXPECT_EQ(with([](RadarPlot& p) { p.has_address = true; p.address = 0xFFFFFF; }), Reject::kNone);
+  EXPECT_EQ(with([](RadarPlot& p) { p.address = 0x1000000; }), Reject::kNone);  // no address: the field means nothing
+  EXPECT_EQ(with([](RadarPlot& p) { p.has_mode_c = true; p.mode_c_height_m = 1e12; }), Reject::kModeC);
+  EXPECT_EQ(with([](RadarPlot& p) { p.has_mode_c = true; p.mode_c_height_m = -400.0; }), Reject::kModeC);
+  EXPECT_EQ(with([](RadarPlot& p) { p.has_mode_c = true; p.mode_c_height_m = 38000.0; }), Reject::kNone);
   EXPECT_EQ(with([](RadarPlot& p) { p.time = 1031.0; }), Reject::kTimeFuture);
   EXPECT_EQ(with([](RadarPlot& p) { p.time = 1029.0; }), Reject::kNone);
   EXPECT_EQ(with([](RadarPlot& p) { p.time = 399.0; }), Reject::kTimePast);
@@ -58,6 +67,20 @@ TEST(Validate, AdsbReports) {
   b = a;
   b.time = 5000.0;
   EXPECT_EQ(check_adsb(b, kWin), Reject::kTimeFuture);
+  const double inf = std::numeric_limits<double>::infinity();
+  auto with = [&](auto f) { AdsbReport r = a; f(r); return check_adsb(r, kWin); };
+  EXPECT_EQ(with([](AdsbReport& r) { r.icao24 = 0x1000000; }), Reject::kAddress);
+  EXPECT_EQ(with([](AdsbReport& r) { r.icao24 = 0xFFFFFF; }), Reject::kNone);
+  EXPECT_EQ(with([&](AdsbReport& r) { r.vel_east_mps = inf; }), Reject::kNonFinite);
+  EXPECT_EQ(with([&](AdsbReport& r) { r.vel_up_mps = -inf; }), Reject::kNonFinite);
+  EXPECT_EQ(with([&](AdsbReport& r) { r.baro_height_m = inf; }), Reject::kNonFinite);
+  EXPECT_EQ(with([](AdsbReport& r) { r.baro_height_m = 1e12; }), Reject::kPosition);
+  EXPECT_EQ(with([](AdsbReport& r) { r.vel_east_mps = 250.0; r.vel_north_mps = 10.0; r.vel_up_mps = -5.0; }), Reject::kNone);
+  EXPECT_EQ(with([](AdsbReport& r) { r.vel_east_mps = 2000.0; r.vel_north_mps = 0.0; }), Reject::kVelocity);
+  EXPECT_EQ(with([](AdsbReport& r) { r.vel_up_mps = 400.0; }), Reject::kVelocity);
+  EXPECT_EQ(with([](AdsbReport& r) { r.nacp = 255; }), Reject::kIntegrity);
+  EXPECT_EQ(with([](AdsbReport& r) { r.nic = 12; }), Reject::kIntegrity);
+  EXPECT_EQ(with([](AdsbReport& r) { r.nacp = 11; r.nic = 11; }), Reject::kNone);
 }
 
 TEST(Validate, EveryReasonHasAName) {
