@@ -32,6 +32,14 @@ TrackerConfig tracker_config(const RadarConfig& radar, const FilterConfig& f) {
   return c;
 }
 
+TrackNoiseConfig track_noise_config(const RadarConfig& radar, const BiasConfig& b) {
+  TrackNoiseConfig c;
+  c.scan_period_s = radar.scan_period_s;
+  c.window_s = b.window_s;  // the same window as the pairs', so that sample counts compare
+  c.window = b.max_window_plots;
+  return c;
+}
+
 Prior prior_of(const RadarConfig& r) {
   Prior p;
   p.range_sigma_m = r.nominal.range_sigma_m;
@@ -82,6 +90,7 @@ RadarEngine::RadarEngine(const RadarConfig& radar, const FilterConfig& filter, c
       frame_(radar.site),
       tracker_(tracker_config(radar, filter)),
       associator_(frame_, associator_config(radar, filter)),
+      track_noise_(track_noise_config(radar, bias)),
       prior_(prior_of(radar)) {
   reg_cfg_.min_pairs = bias_cfg_.min_pairs;
   auto none = std::make_shared<BiasSnapshot>();
@@ -194,6 +203,11 @@ void RadarEngine::drain_inbox() {
   // of gate points, so ADS-B must not run far ahead of the plots).
   std::stable_sort(plots.begin(), plots.end(), [](const RadarPlot& x, const RadarPlot& y) { return x.time < y.time; });
   std::stable_sort(adsb.begin(), adsb.end(), [](const AdsbReport& x, const AdsbReport& y) { return x.time < y.time; });
+  // the plots of confirmed tracks (each carries its output number) feed the track-noise
+  // estimator: raw plots, the bias cancels in the third differences
+  for (const RadarPlot& p : plots)
+    track_noise_.add(p.track_number, {p.time, p.polar, p.elevation_source == ElevationSource::kMeasured});
+  if (!plots.empty()) track_noise_.prune(plots.back().time, filter_cfg_.track_timeout_s);
   std::size_t ia = 0;
   for (std::size_t ip = 0; ip < plots.size();) {
     const Time batch_end = plots[ip].time + 1.0;
@@ -228,6 +242,43 @@ void fill_rigid(const RigidMatrix& cov, const RigidMatrix& crlb, BiasEstimate& e
   for (int k = 0; k < 6; ++k) e.rigid_sqrt_crlb[static_cast<std::size_t>(k)] = std::sqrt(std::max(0.0, crlb(k, k)));
 }
 }  // namespace
+
+// Combining the two estimates. Each is a MAD sigma of its samples, so its variance is about
+// proportional to 1 / (independent samples): the per-axis variances are averaged with weights
+// by sample count (the track samples counted as n / 2.31 for their overlap, track_noise.hpp).
+// Both measure the random error of the radar: the pairs' also holds the ADS-B error and the
+// residual of the bias correction (a few metres here), the tracks' holds what is left of
+// manoeuvres (the MAD removes most). The tracks' estimate needs no ADS-B and no bias, so it is
+// there within a minute of confirmed tracks, and a wrong nominal prior stops mattering then; with
+// plenty of ADS-B the pairs, being more numerous, weigh more. The prior (or the restored noise)
+// is kept only for an axis neither estimate has enough samples for.
+NoiseChoice RadarEngine::choose_noise(const Bias* bias, const std::vector<MatchedPair>& pairs,
+                                      const MeasurementNoise& previous) const {
+  NoiseChoice c;
+  c.track = track_noise_.estimate();
+  const bool have_pairs = bias != nullptr && pairs.size() >= bias_cfg_.min_pairs;
+  if (have_pairs) {
+    c.pairs = noise_of(*bias, pairs);
+    c.pair_samples = pairs.size();
+  }
+  auto combine = [&](const AxisNoise& t, double p, double prev, double floor, char& src) {
+    const double np = have_pairs ? static_cast<double>(c.pair_samples) : 0.0;
+    const double nt = t.valid ? t.effective_samples() : 0.0;
+    if (np + nt <= 0.0) {
+      src = 'n';
+      return prev;
+    }
+    src = np > 0.0 && nt > 0.0 ? 'c' : np > 0.0 ? 'p' : 't';
+    const double ts = std::max(floor, t.sigma);
+    return std::sqrt((np * p * p + nt * ts * ts) / (np + nt));
+  };
+  c.noise.range_sigma_m = combine(c.track.range, c.pairs.range_sigma_m, previous.range_sigma_m, 1.0, c.source[0]);
+  c.noise.azimuth_sigma_deg =
+      combine(c.track.azimuth, c.pairs.azimuth_sigma_deg, previous.azimuth_sigma_deg, 1e-4, c.source[1]);
+  c.noise.elevation_sigma_deg =
+      combine(c.track.elevation, c.pairs.elevation_sigma_deg, previous.elevation_sigma_deg, 1e-4, c.source[2]);
+  return c;
+}
 
 bool RadarEngine::estimate(const std::vector<MatchedPair>& pairs, WorkerResult& r) {
   BiasEstimate& e = r.estimate;
@@ -315,10 +366,13 @@ WorkerResult RadarEngine::recompute_bias() {
   const std::size_t tracks = count_tracks(pairs);
   r.pairs = pairs.size();
   const auto current = bias();
+  // the current bias stays; the noise is re-chosen at every run (the tracks' estimate needs no bias)
   auto keep_current = [&] {
     auto keep = std::make_shared<BiasSnapshot>(*current);
     keep->associations = snap->associations;
     keep->tmp = snap->tmp;
+    r.noise = choose_noise(current->estimate.version != 0 ? &current->estimate.bias : nullptr, pairs, current->noise);
+    keep->noise = r.noise.noise;
     install(keep);
   };
   if (pairs.size() < bias_cfg_.min_pairs || tracks < bias_cfg_.min_tracks) {
@@ -337,7 +391,8 @@ WorkerResult RadarEngine::recompute_bias() {
     auto keep = std::make_shared<BiasSnapshot>(*current);
     keep->associations = snap->associations;
     keep->tmp = snap->tmp;
-    keep->noise = noise_of(current->estimate.bias, pairs);
+    r.noise = choose_noise(&current->estimate.bias, pairs, current->noise);
+    keep->noise = r.noise.noise;
     install(keep);
     r.reason = "bias fixed (bias.method = fixed)";
     return r;
@@ -349,7 +404,8 @@ WorkerResult RadarEngine::recompute_bias() {
   }
   BiasEstimate& e = r.estimate;
 
-  snap->noise = noise_of(e.bias, pairs);
+  r.noise = choose_noise(&e.bias, pairs, current->noise);
+  snap->noise = r.noise.noise;
 
   // Guard: the candidate replaces the current bias only when it explains the most recent data
   // (the newest quarter of the window) better, by the median 3-D residual.

@@ -24,6 +24,7 @@
 #include "config.hpp"
 #include "validate.hpp"
 #include "association/associator.hpp"
+#include "errormodel/track_noise.hpp"
 #include "geo/frames.hpp"
 #include "registration/registration.hpp"
 #include "tracking/tracker.hpp"
@@ -41,6 +42,18 @@ struct BiasSnapshot {
   std::unordered_map<TrackNumber, double> tmp;   ///< track match percentage of those associations
 };
 
+/// The measurement noise the worker chose for the filter, and what it was chosen from (every
+/// worker run, see RadarEngine::choose_noise).
+struct NoiseChoice {
+  MeasurementNoise noise;       ///< what the filter uses from now on
+  TrackNoiseEstimate track;     ///< from the radar's own confirmed tracks (third differences)
+  MeasurementNoise pairs;       ///< from the ADS-B pairs (corrected radar − synced ADS-B), if pair_samples > 0
+  std::size_t pair_samples = 0; ///< 0: no pair estimate (no bias yet, or too few pairs)
+  /// Per axis (range, azimuth, elevation): 'n' the previous noise kept (the nominal prior until
+  /// an estimate has enough samples), 't' tracks only, 'p' pairs only, 'c' both combined.
+  std::array<char, 3> source{'n', 'n', 'n'};
+};
+
 struct WorkerResult {
   bool attempted = false;   ///< enough data to try
   bool accepted = false;    ///< the new estimate passed the guard and was installed
@@ -50,6 +63,7 @@ struct WorkerResult {
   BiasReport report;        ///< both fits and the model choice
   double candidate_residual_m = 0.0;
   double current_residual_m = 0.0;
+  NoiseChoice noise;        ///< the noise chosen by this run (installed with the snapshot)
 };
 
 /// What became of a plot on the hot path.
@@ -119,6 +133,9 @@ class RadarEngine {
   bool estimate(const std::vector<MatchedPair>& pairs, WorkerResult& r);
 
   void drain_inbox();
+  /// The noise for the filter: the track estimate and the ADS-B pair estimate (with `bias`, if
+  /// any) combined per axis, or `previous` for an axis neither has enough samples for.
+  NoiseChoice choose_noise(const Bias* bias, const std::vector<MatchedPair>& pairs, const MeasurementNoise& previous) const;
 
   RadarConfig radar_;
   FilterConfig filter_cfg_;
@@ -151,6 +168,7 @@ class RadarEngine {
   std::vector<AdsbReport> drained_adsb_;
   Associator associator_;
   std::deque<MatchedPair> pairs_;
+  TrackNoiseEstimator track_noise_;  ///< fed with the plots of confirmed tracks (drain_inbox)
   RegistrationConfig reg_cfg_;
   Prior prior_;
 

@@ -94,4 +94,23 @@ RobustSummary robust_summary(std::span<const double> x) {
   return s;
 }
 
+double clipped_sigma_about(std::span<const double> x, double centre, int iterations) {
+  std::vector<double> d;
+  d.reserve(x.size());
+  for (const double v : x)
+    if (std::isfinite(v)) d.push_back(std::abs(v - centre));
+  if (d.empty()) return 0.0;
+  double sigma = kMadToSigma * median_inplace(d);
+  for (int it = 0; it < iterations && sigma > 0.0; ++it) {
+    const double lim = 3.0 * sigma;
+    double ss = 0.0;
+    std::size_t n = 0;
+    for (const double a : d)
+      if (a <= lim) ss += a * a, ++n;
+    if (n < 2) break;
+    sigma = std::sqrt(ss / static_cast<double>(n)) / kTruncated3;
+  }
+  return sigma;
+}
+
 }  // namespace radreg

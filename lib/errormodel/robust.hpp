@@ -39,6 +39,12 @@ double median(std::span<const double> x);
 double mad_sigma(std::span<const double> x);
 /// The same without allocating once `scratch` has grown (the estimators' inner loops).
 double mad_sigma(std::span<const double> x, std::vector<double>& scratch);
+/// Standard deviation about a known `centre` (e.g. 0 for differences of noise), 3-sigma clipped
+/// and iterated: starting from the MAD sigma about `centre`, `iterations` times the RMS of the
+/// finite values within 3 sigma of `centre`, divided by 0.9866 (the standard deviation of a unit
+/// normal truncated at ±3). As robust as the MAD against gross errors, and about as efficient as
+/// a plain standard deviation on Gaussian data (the MAD is 37 % efficient). 0 for no finite value.
+double clipped_sigma_about(std::span<const double> x, double centre, int iterations = 3);
 /// Median of the finite values of v, reordering v (it keeps only them). 0 when there are none.
 double median_inplace(std::vector<double>& v);
 

@@ -106,6 +106,9 @@ OfflineRun run_offline(const SimOutput& sim, std::size_t radar, const DaemonConf
       ++out.bias_runs;
       out.max_tracks_in_window = std::max<std::size_t>(out.max_tracks_in_window, w.estimate.tracks_used);
       if (w.accepted) out.biases.push_back(engine.bias()->estimate);
+      out.noise = w.noise;
+      if (out.noise_learnt_after_s < 0 && w.noise.source[0] != 'n' && w.noise.source[1] != 'n' && w.noise.source[2] != 'n')
+        out.noise_learnt_after_s = sp.plot.time - plots.front().plot.time;
       if (verbose)
         std::cerr << method.name << " worker at t=" << std::fixed << sp.plot.time << ": " << w.pairs << " pairs, "
                   << (w.accepted ? "accepted v" + std::to_string(w.estimate.version) : "not accepted: " + w.reason) << "\n";

@@ -41,6 +41,8 @@ struct OfflineRun {
   std::vector<WorkerResult> attempts;  ///< every estimation attempt (accepted or not), without reports
   std::vector<MatchedPair> final_pairs;  ///< the window at the end (the error model's data)
   TrackerStats tracker;
+  NoiseChoice noise;                   ///< the noise chosen by the last worker run
+  double noise_learnt_after_s = -1.0;  ///< first worker run whose noise was learnt on every axis (-1: never)
   double bias_seconds = 0.0;           ///< CPU time of the estimation
   std::size_t bias_runs = 0;
   std::size_t max_tracks_in_window = 0;

@@ -124,6 +124,22 @@ json tracker_json(const TrackerStats& s) {
           {"address_conflicts", s.address_conflicts}};
 }
 
+json noise_json(const MeasurementNoise& n) {
+  return {{"range_m", n.range_sigma_m}, {"azimuth_deg", n.azimuth_sigma_deg}, {"elevation_deg", n.elevation_sigma_deg}};
+}
+
+json noise_json(const OfflineRun& run) {
+  const NoiseChoice& c = run.noise;
+  auto axis = [](const AxisNoise& a) { return json{{"sigma", a.sigma}, {"samples", a.samples}, {"valid", a.valid}}; };
+  return {{"used", noise_json(c.noise)},
+          {"source", std::string(c.source.begin(), c.source.end())},
+          {"tracks", {{"range_m", axis(c.track.range)}, {"azimuth_deg", axis(c.track.azimuth)},
+                      {"elevation_deg", axis(c.track.elevation)}}},
+          {"pairs", c.pair_samples > 0 ? noise_json(c.pairs) : json(nullptr)},
+          {"pair_samples", c.pair_samples},
+          {"learnt_after_s", run.noise_learnt_after_s}};
+}
+
 std::string fixed(double v, int prec) {
   std::ostringstream os;
   os << std::fixed << std::setprecision(prec) << v;
@@ -211,7 +227,10 @@ json radar_report(const Scenario& sc, const SimOutput& sim, std::size_t radar, c
       }
       m["tracking"] = tracking_json(score_tracking(sim, radar, r.run.states));
       m["association"] = association_json(score_published_association(sim, r.run.states, settle));
-      if (!r.from_recording) m["tracker"] = tracker_json(r.run.tracker);
+      if (!r.from_recording) {
+        m["tracker"] = tracker_json(r.run.tracker);
+        m["noise"] = noise_json(r.run);
+      }
     }
     j["methods"][r.method.name] = m;
     j["method_order"].push_back(r.method.name);

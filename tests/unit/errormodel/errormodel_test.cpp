@@ -206,3 +206,16 @@ TEST(Residuals, MixtureSeparatesSystematicFromRandomError) {
   EXPECT_EQ(s.k, 2);
   expect_recovered(s.best.mixture, planted);
 }
+
+TEST(Robust, ClippedSigmaAboutAKnownCentreIgnoresGrossErrors) {
+  // 90 % N(0, 2), 10 % far off (±40..100): the clipped sigma about 0 is 2 within 2 %; the plain
+  // standard deviation is not
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> g(0.0, 2.0);
+  std::uniform_real_distribution<double> u(40.0, 100.0);
+  std::vector<double> x;
+  for (int i = 0; i < 20000; ++i) x.push_back(i % 10 == 0 ? (i % 20 == 0 ? -u(rng) : u(rng)) : g(rng));
+  EXPECT_NEAR(clipped_sigma_about(x, 0.0), 2.0, 0.04);
+  EXPECT_GT(robust_summary(x).stddev, 10.0);
+  EXPECT_EQ(clipped_sigma_about(std::vector<double>{}, 0.0), 0.0);
+}
