@@ -243,27 +243,32 @@ void fill_rigid(const RigidMatrix& cov, const RigidMatrix& crlb, BiasEstimate& e
 }
 }  // namespace
 
-// Combining the two estimates. Each is a MAD sigma of its samples, so its variance is about
-// proportional to 1 / (independent samples): the per-axis variances are averaged with weights
-// by sample count (the track samples counted as n / 2.31 for their overlap, track_noise.hpp).
-// Both measure the random error of the radar: the pairs' also holds the ADS-B error and the
-// residual of the bias correction (a few metres here), the tracks' holds what is left of
-// manoeuvres (the MAD removes most). The tracks' estimate needs no ADS-B and no bias, so it is
-// there within a minute of confirmed tracks, and a wrong nominal prior stops mattering then; with
-// plenty of ADS-B the pairs, being more numerous, weigh more. The prior (or the restored noise)
-// is kept only for an axis neither estimate has enough samples for.
+// Combining the two estimates. Both measure the radar's random error, with different flaws:
+//   * the ADS-B pairs' (MAD of corrected radar − synced ADS-B) cancels the aircraft's motion
+//     exactly, but needs ADS-B and a bias, and holds the ADS-B error and the residual of the bias
+//     correction (a few metres here);
+//   * the tracks' (third differences, errormodel/track_noise.hpp) needs neither, and is there
+//     within two minutes of confirmed tracks, but takes the part of the aircraft's motion that is
+//     not a quadratic over four scans for noise: measured on the simulator's interpolated
+//     trajectories, range +16-21 % on primary-polar (6 s scans), +4 % range and +11 % angles on
+//     paper-s2, against the pairs' and the truth.
+// So: with at least kPairsPreferred × min_pairs pairs the pairs' estimate alone; with fewer, the
+// per-axis variances averaged with weights by sample count (each is a robust sigma, whose
+// variance goes as 1 / independent samples; the track samples count n / 2.31 for their overlap);
+// without either, `previous` (the nominal accuracy, or the noise restored or learnt earlier).
 NoiseChoice RadarEngine::choose_noise(const Bias* bias, const std::vector<MatchedPair>& pairs,
                                       const MeasurementNoise& previous) const {
   NoiseChoice c;
   c.track = track_noise_.estimate();
   const bool have_pairs = bias != nullptr && pairs.size() >= bias_cfg_.min_pairs;
+  const bool pairs_only = have_pairs && pairs.size() >= kPairsPreferred * bias_cfg_.min_pairs;
   if (have_pairs) {
     c.pairs = noise_of(*bias, pairs);
     c.pair_samples = pairs.size();
   }
   auto combine = [&](const AxisNoise& t, double p, double prev, double floor, char& src) {
     const double np = have_pairs ? static_cast<double>(c.pair_samples) : 0.0;
-    const double nt = t.valid ? t.effective_samples() : 0.0;
+    const double nt = t.valid && !pairs_only ? t.effective_samples() : 0.0;
     if (np + nt <= 0.0) {
       src = 'n';
       return prev;
@@ -280,7 +285,7 @@ NoiseChoice RadarEngine::choose_noise(const Bias* bias, const std::vector<Matche
   return c;
 }
 
-bool RadarEngine::estimate(const std::vector<MatchedPair>& pairs, WorkerResult& r) {
+bool RadarEngine::estimate(const std::vector<MatchedPair>& pairs, const Prior& prior, WorkerResult& r) {
   BiasEstimate& e = r.estimate;
   e.sensor = radar_.id;
   e.computed = pairs.back().time;
@@ -290,7 +295,7 @@ bool RadarEngine::estimate(const std::vector<MatchedPair>& pairs, WorkerResult& 
   e.tracks_used = static_cast<std::uint32_t>(count_tracks(pairs));
   switch (bias_cfg_.method) {
     case BiasMethod::kAuto: {
-      r.report = estimate_bias(pairs, reg_cfg_, prior_);
+      r.report = estimate_bias(pairs, reg_cfg_, prior);
       const BiasReport& rep = r.report;
       if (!rep.valid) {
         r.reason = "estimator found no valid bias";
@@ -306,7 +311,7 @@ bool RadarEngine::estimate(const std::vector<MatchedPair>& pairs, WorkerResult& 
       break;
     }
     case BiasMethod::kRigid: {
-      const RigidFit f = fit_rigid_bias(pairs, reg_cfg_.rigid, prior_);
+      const RigidFit f = fit_rigid_bias(pairs, reg_cfg_.rigid, prior);
       if (!f.valid) {
         r.reason = "rigid estimator found no valid bias";
         return false;
@@ -318,7 +323,7 @@ bool RadarEngine::estimate(const std::vector<MatchedPair>& pairs, WorkerResult& 
       break;
     }
     case BiasMethod::kPolar: {
-      const PolarFit f = estimate_polar_bias(pairs, prior_, reg_cfg_.polar);
+      const PolarFit f = estimate_polar_bias(pairs, prior, reg_cfg_.polar);
       if (!f.valid) {
         r.reason = "polar estimator found no valid bias";
         return false;
@@ -335,7 +340,7 @@ bool RadarEngine::estimate(const std::vector<MatchedPair>& pairs, WorkerResult& 
       break;
     }
     case BiasMethod::kKalmanH: {
-      const KalmanHResult k = kalman_h_register(pairs, prior_);
+      const KalmanHResult k = kalman_h_register(pairs, prior);
       e.method = "kalman-h[7]";
       e.bias.model = BiasModel::kRigid;
       e.bias.rigid = k.bias;
@@ -398,7 +403,18 @@ WorkerResult RadarEngine::recompute_bias() {
     return r;
   }
   r.attempted = true;
-  if (!estimate(pairs, r)) {
+  // The estimators weigh and gate the pairs by the plots' random error: the noise learnt so far
+  // (tracks and the current bias's pairs; the nominal accuracy only until either has enough
+  // samples), so that a wrong nominal accuracy does not steer the bias either.
+  Prior prior = prior_;
+  {
+    const MeasurementNoise n =
+        choose_noise(current->estimate.version != 0 ? &current->estimate.bias : nullptr, pairs, current->noise).noise;
+    prior.range_sigma_m = n.range_sigma_m;
+    prior.azimuth_sigma_deg = n.azimuth_sigma_deg;
+    prior.elevation_sigma_deg = n.elevation_sigma_deg;
+  }
+  if (!estimate(pairs, prior, r)) {
     keep_current();
     return r;
   }

@@ -42,6 +42,10 @@ struct BiasSnapshot {
   std::unordered_map<TrackNumber, double> tmp;   ///< track match percentage of those associations
 };
 
+/// With this many times bias.min_pairs ADS-B pairs, their noise estimate is used alone (the
+/// tracks' one takes some aircraft motion for noise: RadarEngine::choose_noise).
+inline constexpr std::size_t kPairsPreferred = 2;
+
 /// The measurement noise the worker chose for the filter, and what it was chosen from (every
 /// worker run, see RadarEngine::choose_noise).
 struct NoiseChoice {
@@ -129,8 +133,8 @@ class RadarEngine {
   Time latest_adsb_time() const { return latest_adsb_.load(std::memory_order_relaxed); }
 
  private:
-  /// The configured estimator on the window's pairs; false when it gives no estimate.
-  bool estimate(const std::vector<MatchedPair>& pairs, WorkerResult& r);
+  /// The configured estimator on the window's pairs with `prior`; false when it gives no estimate.
+  bool estimate(const std::vector<MatchedPair>& pairs, const Prior& prior, WorkerResult& r);
 
   void drain_inbox();
   /// The noise for the filter: the track estimate and the ADS-B pair estimate (with `bias`, if
@@ -170,7 +174,7 @@ class RadarEngine {
   std::deque<MatchedPair> pairs_;
   TrackNoiseEstimator track_noise_;  ///< fed with the plots of confirmed tracks (drain_inbox)
   RegistrationConfig reg_cfg_;
-  Prior prior_;
+  Prior prior_;  ///< the nominal accuracy and bias scales; its noise is replaced by the learnt one
 
   std::atomic<std::shared_ptr<const BiasSnapshot>> bias_;
   std::uint32_t next_version_ = 1;
