@@ -47,7 +47,7 @@ struct TrackNoiseConfig {
   double min_gap_scans = 0.5;       ///< a plot closer to the previous one of its track is ignored
   double window_s = 1200.0;         ///< samples older than the newest plot − this are dropped
   std::size_t window = 200000;      ///< at most this many samples kept per axis (the newest)
-  std::size_t min_samples = 200;    ///< fewer samples on an axis: no estimate for it
+  std::size_t min_samples = 100;    ///< fewer samples on an axis: no estimate for it (±11 % at 100)
 };
 
 /// One plot of a confirmed track, as the estimator needs it.
