@@ -179,7 +179,10 @@ void Service::worker_loop() {
         if (w_bias_->write(const_cast<msg::BiasEstimate*>(&m))) counters_.add(Counter::kBiasPublished);
         log::info("radar " + std::to_string(id) + ": bias v" + std::to_string(m.version()) + " from " +
                   std::to_string(res.pairs) + " pairs, residual " + std::to_string(m.residual_before_m()) + " -> " +
-                  std::to_string(m.residual_after_m()) + " m");
+                  std::to_string(m.residual_after_m()) + " m; noise " + std::to_string(res.noise.noise.range_sigma_m) +
+                  " m / " + std::to_string(res.noise.noise.azimuth_sigma_deg) + " deg / " +
+                  std::to_string(res.noise.noise.elevation_sigma_deg) + " deg (range/azimuth/elevation from " +
+                  std::string(res.noise.source.begin(), res.noise.source.end()) + ": n prior, t tracks, p ADS-B, c both)");
       } else if (res.attempted) {
         counters_.add(Counter::kBiasRejectedByGuard);
       }
