@@ -32,6 +32,14 @@ TrackerConfig tracker_config(const RadarConfig& radar, const FilterConfig& f) {
   return c;
 }
 
+TrackNoiseConfig track_noise_config(const RadarConfig& radar, const BiasConfig& b) {
+  TrackNoiseConfig c;
+  c.scan_period_s = radar.scan_period_s;
+  c.window_s = b.window_s;  // the same window as the pairs', so that sample counts compare
+  c.window = b.max_window_plots;
+  return c;
+}
+
 Prior prior_of(const RadarConfig& r) {
   Prior p;
   p.range_sigma_m = r.nominal.range_sigma_m;
@@ -82,6 +90,7 @@ RadarEngine::RadarEngine(const RadarConfig& radar, const FilterConfig& filter, c
       frame_(radar.site),
       tracker_(tracker_config(radar, filter)),
       associator_(frame_, associator_config(radar, filter)),
+      track_noise_(track_noise_config(radar, bias)),
       prior_(prior_of(radar)) {
   reg_cfg_.min_pairs = bias_cfg_.min_pairs;
   auto none = std::make_shared<BiasSnapshot>();
@@ -209,6 +218,11 @@ void RadarEngine::drain_inbox() {
   // of gate points, so ADS-B must not run far ahead of the plots).
   std::stable_sort(plots.begin(), plots.end(), [](const RadarPlot& x, const RadarPlot& y) { return x.time < y.time; });
   std::stable_sort(adsb.begin(), adsb.end(), [](const AdsbReport& x, const AdsbReport& y) { return x.time < y.time; });
+  // the plots of confirmed tracks (each carries its output number) feed the track-noise
+  // estimator: raw plots, the bias cancels in the third differences
+  for (const RadarPlot& p : plots)
+    track_noise_.add(p.track_number, {p.time, p.polar, p.elevation_source == ElevationSource::kMeasured});
+  if (!plots.empty()) track_noise_.prune(plots.back().time, filter_cfg_.track_timeout_s);
   std::size_t ia = 0;
   for (std::size_t ip = 0; ip < plots.size();) {
     const Time batch_end = plots[ip].time + 1.0;
@@ -246,7 +260,49 @@ void fill_rigid(const RigidMatrix& cov, const RigidMatrix& crlb, BiasEstimate& e
 }
 }  // namespace
 
-bool RadarEngine::estimate(const std::vector<MatchedPair>& pairs, WorkerResult& r) {
+// Combining the two estimates. Both measure the radar's random error, with different flaws:
+//   * the ADS-B pairs' (MAD of corrected radar − synced ADS-B) cancels the aircraft's motion
+//     exactly, but needs ADS-B and a bias, and holds the ADS-B error and the residual of the bias
+//     correction (a few metres here);
+//   * the tracks' (third differences, errormodel/track_noise.hpp) needs neither, and is there
+//     within two minutes of confirmed tracks, but takes the part of the aircraft's motion that is
+//     not a quadratic over four scans for noise: measured on the simulator's interpolated
+//     trajectories, range +16-21 % on primary-polar (6 s scans), +4 % range and +11 % angles on
+//     paper-s2, against the pairs' and the truth.
+// So: with at least kPairsPreferred × min_pairs pairs the pairs' estimate alone; with fewer, the
+// per-axis variances averaged with weights by sample count (each is a robust sigma, whose
+// variance goes as 1 / independent samples; the track samples count n / 2.31 for their overlap);
+// without either, `previous` (the nominal accuracy, or the noise restored or learnt earlier).
+NoiseChoice RadarEngine::choose_noise(const Bias* bias, const std::vector<MatchedPair>& pairs,
+                                      const MeasurementNoise& previous) const {
+  NoiseChoice c;
+  c.track = track_noise_.estimate();
+  const bool have_pairs = bias != nullptr && pairs.size() >= bias_cfg_.min_pairs;
+  const bool pairs_only = have_pairs && pairs.size() >= kPairsPreferred * bias_cfg_.min_pairs;
+  if (have_pairs) {
+    c.pairs = noise_of(*bias, pairs);
+    c.pair_samples = pairs.size();
+  }
+  auto combine = [&](const AxisNoise& t, double p, double prev, double floor, char& src) {
+    const double np = have_pairs ? static_cast<double>(c.pair_samples) : 0.0;
+    const double nt = t.valid && !pairs_only ? t.effective_samples() : 0.0;
+    if (np + nt <= 0.0) {
+      src = 'n';
+      return prev;
+    }
+    src = np > 0.0 && nt > 0.0 ? 'c' : np > 0.0 ? 'p' : 't';
+    const double ts = std::max(floor, t.sigma);
+    return std::sqrt((np * p * p + nt * ts * ts) / (np + nt));
+  };
+  c.noise.range_sigma_m = combine(c.track.range, c.pairs.range_sigma_m, previous.range_sigma_m, 1.0, c.source[0]);
+  c.noise.azimuth_sigma_deg =
+      combine(c.track.azimuth, c.pairs.azimuth_sigma_deg, previous.azimuth_sigma_deg, 1e-4, c.source[1]);
+  c.noise.elevation_sigma_deg =
+      combine(c.track.elevation, c.pairs.elevation_sigma_deg, previous.elevation_sigma_deg, 1e-4, c.source[2]);
+  return c;
+}
+
+bool RadarEngine::estimate(const std::vector<MatchedPair>& pairs, const Prior& prior, WorkerResult& r) {
   BiasEstimate& e = r.estimate;
   e.sensor = radar_.id;
   e.computed = pairs.back().time;
@@ -256,7 +312,7 @@ bool RadarEngine::estimate(const std::vector<MatchedPair>& pairs, WorkerResult& 
   e.tracks_used = static_cast<std::uint32_t>(count_tracks(pairs));
   switch (bias_cfg_.method) {
     case BiasMethod::kAuto: {
-      r.report = estimate_bias(pairs, reg_cfg_, prior_);
+      r.report = estimate_bias(pairs, reg_cfg_, prior);
       const BiasReport& rep = r.report;
       if (!rep.valid) {
         r.reason = "estimator found no valid bias";
@@ -272,7 +328,7 @@ bool RadarEngine::estimate(const std::vector<MatchedPair>& pairs, WorkerResult& 
       break;
     }
     case BiasMethod::kRigid: {
-      const RigidFit f = fit_rigid_bias(pairs, reg_cfg_.rigid, prior_);
+      const RigidFit f = fit_rigid_bias(pairs, reg_cfg_.rigid, prior);
       if (!f.valid) {
         r.reason = "rigid estimator found no valid bias";
         return false;
@@ -284,7 +340,7 @@ bool RadarEngine::estimate(const std::vector<MatchedPair>& pairs, WorkerResult& 
       break;
     }
     case BiasMethod::kPolar: {
-      const PolarFit f = estimate_polar_bias(pairs, prior_, reg_cfg_.polar);
+      const PolarFit f = estimate_polar_bias(pairs, prior, reg_cfg_.polar);
       if (!f.valid) {
         r.reason = "polar estimator found no valid bias";
         return false;
@@ -301,7 +357,7 @@ bool RadarEngine::estimate(const std::vector<MatchedPair>& pairs, WorkerResult& 
       break;
     }
     case BiasMethod::kKalmanH: {
-      const KalmanHResult k = kalman_h_register(pairs, prior_);
+      const KalmanHResult k = kalman_h_register(pairs, prior);
       e.method = "kalman-h[7]";
       e.bias.model = BiasModel::kRigid;
       e.bias.rigid = k.bias;
@@ -333,11 +389,14 @@ WorkerResult RadarEngine::recompute_bias() {
   const std::size_t tracks = count_tracks(pairs);
   r.pairs = pairs.size();
   const auto current = bias();
+  // the current bias stays; the noise is re-chosen at every run (the tracks' estimate needs no bias)
   auto keep_current = [&] {
     auto keep = std::make_shared<BiasSnapshot>(*current);
     keep->associations = snap->associations;
     keep->tmp = snap->tmp;
     keep->associated_since = snap->associated_since;
+    r.noise = choose_noise(current->estimate.version != 0 ? &current->estimate.bias : nullptr, pairs, current->noise);
+    keep->noise = r.noise.noise;
     install(keep);
   };
   if (pairs.size() < bias_cfg_.min_pairs || tracks < bias_cfg_.min_tracks) {
@@ -357,19 +416,32 @@ WorkerResult RadarEngine::recompute_bias() {
     keep->associations = snap->associations;
     keep->tmp = snap->tmp;
     keep->associated_since = snap->associated_since;
-    keep->noise = noise_of(current->estimate.bias, pairs);
+    r.noise = choose_noise(&current->estimate.bias, pairs, current->noise);
+    keep->noise = r.noise.noise;
     install(keep);
     r.reason = "bias fixed (bias.method = fixed)";
     return r;
   }
   r.attempted = true;
-  if (!estimate(pairs, r)) {
+  // The estimators weigh and gate the pairs by the plots' random error: the noise learnt so far
+  // (tracks and the current bias's pairs; the nominal accuracy only until either has enough
+  // samples), so that a wrong nominal accuracy does not steer the bias either.
+  Prior prior = prior_;
+  {
+    const MeasurementNoise n =
+        choose_noise(current->estimate.version != 0 ? &current->estimate.bias : nullptr, pairs, current->noise).noise;
+    prior.range_sigma_m = n.range_sigma_m;
+    prior.azimuth_sigma_deg = n.azimuth_sigma_deg;
+    prior.elevation_sigma_deg = n.elevation_sigma_deg;
+  }
+  if (!estimate(pairs, prior, r)) {
     keep_current();
     return r;
   }
   BiasEstimate& e = r.estimate;
 
-  snap->noise = noise_of(e.bias, pairs);
+  r.noise = choose_noise(&e.bias, pairs, current->noise);
+  snap->noise = r.noise.noise;
 
   // Guard: the candidate replaces the current bias only when it explains the most recent data
   // (the newest quarter of the window) better, by the median 3-D residual.

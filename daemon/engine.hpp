@@ -24,6 +24,7 @@
 #include "config.hpp"
 #include "validate.hpp"
 #include "association/associator.hpp"
+#include "errormodel/track_noise.hpp"
 #include "geo/frames.hpp"
 #include "registration/registration.hpp"
 #include "tracking/tracker.hpp"
@@ -42,6 +43,22 @@ struct BiasSnapshot {
   std::unordered_map<TrackNumber, Time> associated_since;  ///< data time each association started
 };
 
+/// With this many times bias.min_pairs ADS-B pairs, their noise estimate is used alone (the
+/// tracks' one takes some aircraft motion for noise: RadarEngine::choose_noise).
+inline constexpr std::size_t kPairsPreferred = 2;
+
+/// The measurement noise the worker chose for the filter, and what it was chosen from (every
+/// worker run, see RadarEngine::choose_noise).
+struct NoiseChoice {
+  MeasurementNoise noise;       ///< what the filter uses from now on
+  TrackNoiseEstimate track;     ///< from the radar's own confirmed tracks (third differences)
+  MeasurementNoise pairs;       ///< from the ADS-B pairs (corrected radar − synced ADS-B), if pair_samples > 0
+  std::size_t pair_samples = 0; ///< 0: no pair estimate (no bias yet, or too few pairs)
+  /// Per axis (range, azimuth, elevation): 'n' the previous noise kept (the nominal prior until
+  /// an estimate has enough samples), 't' tracks only, 'p' pairs only, 'c' both combined.
+  std::array<char, 3> source{'n', 'n', 'n'};
+};
+
 struct WorkerResult {
   bool attempted = false;   ///< enough data to try
   bool accepted = false;    ///< the new estimate passed the guard and was installed
@@ -51,6 +68,7 @@ struct WorkerResult {
   BiasReport report;        ///< both fits and the model choice
   double candidate_residual_m = 0.0;
   double current_residual_m = 0.0;
+  NoiseChoice noise;        ///< the noise chosen by this run (installed with the snapshot)
 };
 
 /// What became of a plot on the hot path.
@@ -127,10 +145,13 @@ class RadarEngine {
   Time latest_adsb_time() const { return latest_adsb_.load(std::memory_order_relaxed); }
 
  private:
-  /// The configured estimator on the window's pairs; false when it gives no estimate.
-  bool estimate(const std::vector<MatchedPair>& pairs, WorkerResult& r);
+  /// The configured estimator on the window's pairs with `prior`; false when it gives no estimate.
+  bool estimate(const std::vector<MatchedPair>& pairs, const Prior& prior, WorkerResult& r);
 
   void drain_inbox();
+  /// The noise for the filter: the track estimate and the ADS-B pair estimate (with `bias`, if
+  /// any) combined per axis, or `previous` for an axis neither has enough samples for.
+  NoiseChoice choose_noise(const Bias* bias, const std::vector<MatchedPair>& pairs, const MeasurementNoise& previous) const;
 
   RadarConfig radar_;
   FilterConfig filter_cfg_;
@@ -167,8 +188,9 @@ class RadarEngine {
   std::vector<std::pair<TrackNumber, Time>> drained_doubts_;
   Associator associator_;
   std::deque<MatchedPair> pairs_;
+  TrackNoiseEstimator track_noise_;  ///< fed with the plots of confirmed tracks (drain_inbox)
   RegistrationConfig reg_cfg_;
-  Prior prior_;
+  Prior prior_;  ///< the nominal accuracy and bias scales; its noise is replaced by the learnt one
 
   std::atomic<std::shared_ptr<const BiasSnapshot>> bias_;
   std::uint32_t next_version_ = 1;
