@@ -1,7 +1,7 @@
 add_subdirectory(common)
 # radreg-asterix's ASTERIX -> sample logic (no I/O, no DDS) is a library the tests link too; built
 # with RADREG_LIB_ONLY as well (its unit test, tests/unit/bridge, needs no DDS)
-add_library(radreg_asterix_bridge STATIC asterix/bridge.cpp)
+add_library(radreg_asterix_bridge STATIC asterix/bridge.cpp asterix/replay.cpp)
 target_include_directories(radreg_asterix_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(radreg_asterix_bridge PUBLIC radreg_asterix radreg_geo radreg_tools_common PRIVATE radreg_warnings)
 if(NOT RADREG_LIB_ONLY)
@@ -14,7 +14,11 @@ if(NOT RADREG_LIB_ONLY)
   radreg_tool(radreg-record record radreg_tools_common radreg_dds)
   radreg_tool(radreg-eval eval radreg_tools_common radreg_engine radreg_eval)
   target_sources(radreg-eval PRIVATE eval/offline.cpp eval/report.cpp)
-  radreg_tool(radreg-mon mon radreg_dds nlohmann_json::nlohmann_json)
-  radreg_tool(radreg-bench bench radreg_dds radreg_tools_common radreg_geo nlohmann_json::nlohmann_json Threads::Threads)
+  radreg_tool(radreg-mon mon radreg_dds radreg_tools_common nlohmann_json::nlohmann_json)
+  radreg_tool(radreg-bench bench radreg_dds radreg_tools_common radreg_sim radreg_geo nlohmann_json::nlohmann_json Threads::Threads)
+  target_sources(radreg-bench PRIVATE bench/options.cpp bench/stats.cpp bench/child.cpp bench/traffic.cpp bench/matcher.cpp
+                 bench/bench_node.cpp bench/daemon_run.cpp bench/section_dds.cpp bench/section_daemon.cpp
+                 bench/section_throughput.cpp bench/section_memory.cpp bench/section_lib.cpp)
   radreg_tool(radreg-asterix asterix radreg_asterix_bridge radreg_asterix radreg_dds radreg_tools_common Threads::Threads)
+  target_sources(radreg-asterix PRIVATE asterix/udp.cpp)
 endif()

@@ -11,8 +11,11 @@
 #include <thread>
 #include <vector>
 
+#include "counters.hpp"
 #include "dds/adapter.hpp"
 #include "dds/node.hpp"
+#include "dds/reader.hpp"
+#include "dds/status.hpp"
 #include "radregPubSubTypes.h"
 
 namespace radreg::test {
@@ -96,11 +99,10 @@ class Probe {
     std::lock_guard lk(mu_);
     return status_;
   }
-  std::uint64_t counter(const std::string& name) {
+  /// The counter in the latest DaemonStatus; ~0 when it does not carry it (or none arrived).
+  std::uint64_t counter(Counter c) {
     std::lock_guard lk(mu_);
-    for (const auto& c : status_.counters())
-      if (c.name().to_string() == name) return c.value();
-    return ~0ULL;
+    return radreg::dds::find_counter(status_, c).value_or(~0ULL);
   }
   /// Polls `pred` until true or the timeout passes.
   static bool eventually(const std::function<bool()>& pred, std::chrono::milliseconds t) {
@@ -114,16 +116,7 @@ class Probe {
 
  private:
   template <class Msg, class Fn>
-  struct L : radreg::dds::fdds::DataReaderListener {
-    explicit L(Fn f) : fn(std::move(f)) {}
-    void on_data_available(radreg::dds::fdds::DataReader* r) override {
-      radreg::dds::fdds::SampleInfo info;
-      Msg m;
-      while (r->take_next_sample(&m, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
-        if (info.valid_data) fn(m);
-    }
-    Fn fn;
-  };
+  using L = radreg::dds::SampleListener<Msg, Fn>;
   using TrackFn = std::function<void(const msg::FilteredTrack&)>;
   using BiasFn = std::function<void(const msg::BiasEstimate&)>;
   using StatusFn = std::function<void(const msg::DaemonStatus&)>;

@@ -49,11 +49,12 @@ TEST(Service, BadSamplesAreCountedByReasonAndDropped) {
     probe.publish(plot(1, 500, now + 0.01 * static_cast<double>(hs++), 50000, 10, 1));
     return !probe.tracks().empty();
   }, 10s));
-  ASSERT_TRUE(Probe::eventually([&] { return probe.counter("plot.received") != ~0ULL; }, 5s));
+  ASSERT_TRUE(Probe::eventually([&] { return probe.counter(Counter::kPlotReceived) != ~0ULL; }, 5s));
   const auto n0 = [&] {
-    std::map<std::string, std::uint64_t> m;
-    Probe::eventually([&] { return probe.counter("track.published") == probe.tracks().size(); }, 5s);
-    for (const char* k : {"plot.received", "plot.accepted", "track.published", "adsb.received"}) m[k] = probe.counter(k);
+    std::map<Counter, std::uint64_t> m;
+    Probe::eventually([&] { return probe.counter(Counter::kTrackPublished) == probe.tracks().size(); }, 5s);
+    for (Counter k : {Counter::kPlotReceived, Counter::kPlotAccepted, Counter::kTrackPublished, Counter::kAdsbReceived})
+      m[k] = probe.counter(k);
     return m;
   }();
   const std::size_t tracks0 = probe.tracks().size();
@@ -78,20 +79,20 @@ TEST(Service, BadSamplesAreCountedByReasonAndDropped) {
   probe.publish(a);                                       // position
   probe.publish(plot(1, 1, now, 50000, 10, 1));           // good
   ASSERT_TRUE(Probe::eventually([&] {
-    return probe.counter("plot.received") == n0.at("plot.received") + 9 && probe.counter("adsb.received") == n0.at("adsb.received") + 2;
+    return probe.counter(Counter::kPlotReceived) == n0.at(Counter::kPlotReceived) + 9 && probe.counter(Counter::kAdsbReceived) == n0.at(Counter::kAdsbReceived) + 2;
   }, 10s)) << "status never showed the samples";
-  EXPECT_EQ(probe.counter("plot.rejected.non_finite"), 1u);
-  EXPECT_EQ(probe.counter("plot.rejected.range"), 1u);
-  EXPECT_EQ(probe.counter("plot.rejected.azimuth"), 2u);
-  EXPECT_EQ(probe.counter("plot.rejected.time_future"), 1u);
-  EXPECT_EQ(probe.counter("plot.rejected.time_past"), 1u);
-  EXPECT_EQ(probe.counter("plot.rejected.unknown_sensor"), 1u);
-  EXPECT_EQ(probe.counter("plot.rejected.no_track_number"), 0u);  // track_numbers "auto": tracked by radreg
-  EXPECT_EQ(probe.counter("plot.held"), 1u);                       // ... as a tentative track, not published
-  EXPECT_EQ(probe.counter("plot.accepted"), n0.at("plot.accepted") + 2);
-  EXPECT_EQ(probe.counter("adsb.rejected.non_finite"), 1u);
-  EXPECT_EQ(probe.counter("adsb.rejected.position"), 1u);
-  EXPECT_EQ(probe.counter("track.published"), n0.at("track.published") + 1);
+  EXPECT_EQ(probe.counter(plot_rejected(Reject::kNonFinite)), 1u);
+  EXPECT_EQ(probe.counter(plot_rejected(Reject::kRange)), 1u);
+  EXPECT_EQ(probe.counter(plot_rejected(Reject::kAzimuth)), 2u);
+  EXPECT_EQ(probe.counter(plot_rejected(Reject::kTimeFuture)), 1u);
+  EXPECT_EQ(probe.counter(plot_rejected(Reject::kTimePast)), 1u);
+  EXPECT_EQ(probe.counter(plot_rejected(Reject::kUnknownSensor)), 1u);
+  EXPECT_EQ(probe.counter(plot_rejected(Reject::kNoTrackNumber)), 0u);  // track_numbers "auto": tracked by radreg
+  EXPECT_EQ(probe.counter(Counter::kPlotHeld), 1u);                       // ... as a tentative track, not published
+  EXPECT_EQ(probe.counter(Counter::kPlotAccepted), n0.at(Counter::kPlotAccepted) + 2);
+  EXPECT_EQ(probe.counter(adsb_rejected(Reject::kNonFinite)), 1u);
+  EXPECT_EQ(probe.counter(adsb_rejected(Reject::kPosition)), 1u);
+  EXPECT_EQ(probe.counter(Counter::kTrackPublished), n0.at(Counter::kTrackPublished) + 1);
   ASSERT_TRUE(Probe::eventually([&] { return probe.tracks().size() == tracks0 + 1; }, 5s));
   EXPECT_TRUE(daemon.running()) << "radregd died on bad input";
   // radreg-mon sees the live daemon and reports the same counters
@@ -104,7 +105,7 @@ TEST(Service, BadSamplesAreCountedByReasonAndDropped) {
     const auto j = nlohmann::json::parse(text);
     ASSERT_EQ(j["instances"].size(), 1u);
     EXPECT_EQ(j["instances"][0]["instance"], "test");
-    EXPECT_EQ(j["instances"][0]["counters"]["plot.rejected.azimuth"], 2);
+    EXPECT_EQ(j["instances"][0]["counters"][std::string(counter_name(plot_rejected(Reject::kAzimuth)))], 2);
     EXPECT_EQ(j["instances"][0]["sensors"][0]["sensor"], 1);
     EXPECT_EQ(j["instances"][0]["sensors"][0]["tracks"], 2);  // the handshake's track and the good plot's
   }
@@ -168,7 +169,7 @@ TEST(Service, RestartAfterSigkillRestoresTheBiasAndResumesQuickly) {
   ASSERT_TRUE(Probe::eventually([&] { return !probe.biases().empty(); }, 5s));
   EXPECT_EQ(probe.biases().front().version, saved_version);
   ASSERT_TRUE(Probe::eventually([&] { return probe.has_status(); }, 5s));
-  EXPECT_EQ(probe.counter("state.restored"), 1u);
+  EXPECT_EQ(probe.counter(Counter::kStateRestored), 1u);
   daemon.signal(SIGTERM);
   EXPECT_EQ(daemon.wait_exit(20s), 0);
   if (!HasFailure()) fs::remove_all(run.dir);
@@ -217,16 +218,16 @@ TEST(Service, ARadarWithoutAdsbKeepsItsBiasAndSaysSo) {
   };
   ASSERT_TRUE(Probe::eventually([&] { return sensor(1).bias_version() > 0 && sensor(2).tracks() == 2; }, 10s))
       << "radar 1 bias v" << sensor(1).bias_version() << ", radar 2 tracks " << sensor(2).tracks() << ", plots accepted "
-      << probe.counter("plot.accepted") << ", rejected past " << probe.counter("plot.rejected.time_past");
+      << probe.counter(Counter::kPlotAccepted) << ", rejected past " << probe.counter(plot_rejected(Reject::kTimePast));
   const msg::SensorStatus s1 = sensor(1), s2 = sensor(2);
   EXPECT_TRUE(s1.adsb_traffic());
   EXPECT_GE(s1.associated_tracks(), 10u);  // live associations at the end (tracks that left have timed out)
   EXPECT_FALSE(s2.adsb_traffic()) << "radar 2 has no associated ADS-B and must say so";
   EXPECT_EQ(s2.associated_tracks(), 0u);
   // association starts and ends are reported on the status topic
-  EXPECT_GE(probe.counter("association.started"), 25u);
-  EXPECT_LE(probe.counter("association.started"), 40u);
-  EXPECT_GT(probe.counter("association.ended.track_timeout") + probe.counter("association.ended.tmp_below_threshold"), 0u);
+  EXPECT_GE(probe.counter(Counter::kAssociationStarted), 25u);
+  EXPECT_LE(probe.counter(Counter::kAssociationStarted), 40u);
+  EXPECT_GT(probe.counter(association_ended(AssociationEndReason::kTrackTimeout)) + probe.counter(association_ended(AssociationEndReason::kTmpBelowThreshold)), 0u);
   EXPECT_EQ(s2.bias_version(), 5u) << "radar 2 must keep its last good bias";
   EXPECT_GT(s2.bias_age_s(), 100.0);
   // its filtered tracks use that bias

@@ -1,33 +1,23 @@
 // radreg-asterix: ASTERIX in (UDP unicast/multicast, or a .pcap/.ast/.gps replay), radreg samples
 // out on DDS: CAT048 target reports -> radreg/RadarPlot, CAT021 ADS-B reports -> radreg/AdsbReport
 // (conversion rules: tools/asterix/bridge.hpp). Counts every record dropped by reason; prints a
-// summary on stderr periodically and at exit.
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <poll.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
+// summary on stderr periodically and at exit. The pieces: bridge.hpp (ASTERIX -> samples),
+// replay.hpp (recordings and their pacing), udp.hpp (the live socket); this file wires them to DDS.
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <condition_variable>
-#include <deque>
-#include <mutex>
 #include <csignal>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <thread>
 
-#include "asterix/bridge.hpp"
-#include "asterix/decoder.hpp"
 #include "asterix/recording.hpp"
-#include "io/json_reader.hpp"
+#include "bridge.hpp"
+#include "common/args.hpp"
 #include "dds/adapter.hpp"
 #include "dds/node.hpp"
 #include "radregPubSubTypes.h"
+#include "replay.hpp"
+#include "udp.hpp"
 
 using namespace radreg;
 namespace ax = radreg::asterix;
@@ -59,19 +49,43 @@ void usage() {
          "  --stats-json FILE  write the counters as JSON at exit\n";
 }
 
-bool parse_host_port(const std::string& s, in_addr& addr, std::uint16_t& port) {
-  const auto colon = s.rfind(':');
-  if (colon == std::string::npos) return false;
-  const std::string host = s.substr(0, colon), p = s.substr(colon + 1);
-  if (p.empty() || p.size() > 5 || p.find_first_not_of("0123456789") != std::string::npos) return false;
-  const long v = std::stol(p);
-  if (v <= 0 || v > 65535) return false;
-  port = static_cast<std::uint16_t>(v);
-  if (host.empty()) {
-    addr.s_addr = htonl(INADDR_ANY);
-    return true;
+struct Options {
+  std::string config_path, listen, group, iface, replay, format, date_arg, profiles, stats_json;
+  double speed = 0.0, max_rate = 20000.0, idle_exit = 0.0, stats_period = 10.0, wait_timeout = 30.0;
+  int domain = -1, wait_readers = -1, udp_port = -1;
+  bool help = false;
+};
+
+Options parse_options(int argc, char** argv) {
+  Options o;
+  for (Args a(argc, argv); a.next();) {
+    if (a.is("--config")) o.config_path = a.value();
+    else if (a.is("--listen")) o.listen = a.value();
+    else if (a.is("--group")) o.group = a.value();
+    else if (a.is("--interface")) o.iface = a.value();
+    else if (a.is("--replay")) o.replay = a.value();
+    else if (a.is("--format")) o.format = a.value();
+    else if (a.is("--speed")) o.speed = a.double_value();
+    else if (a.is("--asap")) o.speed = 0.0;
+    else if (a.is("--max-rate")) o.max_rate = a.double_value();
+    else if (a.is("--udp-port")) o.udp_port = a.int_value();
+    else if (a.is("--date")) o.date_arg = a.value();
+    else if (a.is("--domain")) o.domain = a.int_value();
+    else if (a.is("--profiles")) o.profiles = a.value();
+    else if (a.is("--wait-readers")) o.wait_readers = a.int_value();
+    else if (a.is("--wait-timeout")) o.wait_timeout = a.double_value();
+    else if (a.is("--idle-exit")) o.idle_exit = a.double_value();
+    else if (a.is("--stats-period")) o.stats_period = a.double_value();
+    else if (a.is("--stats-json")) o.stats_json = a.value();
+    else if (a.is("--help") || a.is("-h")) o.help = true;
+    else throw UsageError("unknown option " + a.flag());
   }
-  return inet_pton(AF_INET, host.c_str(), &addr) == 1;
+  if (o.help) return o;
+  if (o.config_path.empty() || (o.listen.empty() == o.replay.empty()) || o.speed < 0 || o.max_rate <= 0 ||
+      (!o.group.empty() && o.listen.empty()) ||
+      (!o.format.empty() && o.format != "pcap" && o.format != "ast" && o.format != "gps"))
+    throw UsageError("give --config and one of --listen and --replay (see below)");
+  return o;
 }
 
 std::vector<std::uint8_t> read_file(const std::string& path) {
@@ -80,97 +94,173 @@ std::vector<std::uint8_t> read_file(const std::string& path) {
   return std::vector<std::uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-double wall_now() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-
-/// One unit of replayed input: a pcap datagram or a recorded block.
-struct Unit {
-  std::span<const std::uint8_t> bytes;
-  std::optional<double> pace_s;     ///< when it was recorded (any origin), for --speed
-  std::optional<Time> reference;    ///< external time reference (pcap capture time)
+/// A recording read and split into units (the units point into `file`).
+struct Recording {
+  std::vector<std::uint8_t> file;
+  ax::PcapCapture cap;
+  ax::BlockRecording blocks;
+  std::vector<bridge::ReplayUnit> units;
 };
 
-/// First time of day in a buffer's CAT048/021/034 records (to pace raw .ast replays).
-std::optional<double> first_tod(std::span<const std::uint8_t> bytes) {
-  const ax::DecodeResult r = ax::decode(bytes);
-  for (const auto& rec : r.records) {
-    if (const auto* a = std::get_if<ax::cat048::Record>(&rec.value); a && a->time_of_day_s) return a->time_of_day_s;
-    if (const auto* b = std::get_if<ax::cat021::Record>(&rec.value)) {
-      if (b->toa_position_s) return b->toa_position_s;
-      if (b->tomr_position_s) return b->tomr_position_s;
-    }
-    if (const auto* c = std::get_if<ax::cat034::Record>(&rec.value); c && c->time_of_day_s) return c->time_of_day_s;
+void load_recording(Options& o, bool dated, Recording& rec) {
+  rec.file = read_file(o.replay);
+  if (o.format.empty()) {
+    const std::string ext = std::filesystem::path(o.replay).extension().string();
+    if (ext == ".pcap" || ext == ".cap") o.format = "pcap";
+    else if (ext == ".gps") o.format = "gps";
+    else if (ext == ".ast" || ext == ".asterix" || ext == ".raw") o.format = "ast";
+    else throw std::runtime_error(o.replay + ": unknown recording type (use --format pcap|ast|gps)");
   }
-  return std::nullopt;
+  std::optional<ax::DecodeError> err;
+  if (o.format == "pcap") {
+    rec.cap = ax::parse_pcap(rec.file);
+    err = rec.cap.error;
+    rec.units = bridge::pcap_units(rec.cap, o.udp_port);
+    std::cerr << "radreg-asterix: " << o.replay << ": " << rec.cap.frames << " frames, " << rec.cap.datagrams.size()
+              << " UDP datagrams (" << rec.units.size() << " replayed), skipped: " << rec.cap.skipped_non_udp
+              << " not UDP, " << rec.cap.skipped_fragments << " fragments, " << rec.cap.skipped_truncated << " truncated\n";
+  } else {
+    rec.blocks = o.format == "gps" ? ax::parse_gps(rec.file) : ax::parse_ast(rec.file);
+    err = rec.blocks.error;
+    rec.units = o.format == "gps" ? bridge::gps_units(rec.blocks) : bridge::ast_units(rec.blocks);
+    std::cerr << "radreg-asterix: " << o.replay << ": " << rec.units.size() << " data blocks\n";
+  }
+  if (err) std::cerr << "radreg-asterix: " << o.replay << ": recording parse stopped early: " << err->to_string() << "\n";
+  if (!dated && o.format != "pcap")
+    std::cerr << "radreg-asterix: warning: no date (--date or \"date\" in the config): records of a " << o.format
+              << " file cannot be timed and will be dropped\n";
+}
+
+/// The bridge's DDS side: the two writers, and the sinks that publish on them.
+struct Publisher {
+  radreg::dds::Node node;
+  radreg::dds::fdds::DataWriter* plots = nullptr;
+  radreg::dds::fdds::DataWriter* adsb = nullptr;
+  std::uint64_t write_failed = 0, samples = 0;
+
+  explicit Publisher(const radreg::dds::NodeOptions& o) : node(o) {
+    using radreg::dds::fdds::TypeSupport;
+    plots = node.writer(node.topic(radreg::dds::kTopicRadarPlot, TypeSupport(new msg::RadarPlotPubSubType())),
+                        radreg::dds::Stream::kSamples, 5000);
+    adsb = node.writer(node.topic(radreg::dds::kTopicAdsbReport, TypeSupport(new msg::AdsbReportPubSubType())),
+                       radreg::dds::Stream::kSamples, 5000);
+  }
+  bool wait_readers(int n, double timeout_s) {
+    const auto to = std::chrono::milliseconds(static_cast<long long>(timeout_s * 1000));
+    return radreg::dds::Node::wait_matched(plots, n, to) && radreg::dds::Node::wait_matched(adsb, n, to);
+  }
+  void connect(bridge::Bridge& br) {
+    br.set_sinks([this, &br](const RadarPlot& p) { write(br, plots, radreg::dds::to_msg(p), "dds.plot.write_failed"); },
+                 [this, &br](const AdsbReport& a) { write(br, adsb, radreg::dds::to_msg(a), "dds.adsb.write_failed"); });
+  }
+  void flush() {
+    plots->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
+    adsb->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
+  }
+
+ private:
+  template <class Msg>
+  void write(bridge::Bridge& br, radreg::dds::fdds::DataWriter* w, Msg m, const char* failed) {
+    if (!w->write(&m)) {
+      ++write_failed;
+      br.count(failed);
+    }
+    ++samples;
+  }
+};
+
+/// Prints the one-line summary every `period_s` (0: never).
+class StatsClock {
+ public:
+  StatsClock(double period_s, Clock::time_point t0) : period_(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_s))), next_(t0 + period_) {}
+  void maybe_print(const bridge::Bridge& br) {
+    if (period_ <= Clock::duration::zero() || Clock::now() < next_) return;
+    std::cerr << "radreg-asterix: " << br.brief() << "\n";
+    next_ += period_;
+  }
+
+ private:
+  Clock::duration period_;
+  Clock::time_point next_;
+};
+
+void run_replay(const Options& o, const Recording& rec, bridge::Bridge& br, Publisher& pub, StatsClock& stats,
+                Clock::time_point t0) {
+  std::cerr << "radreg-asterix: ready: replaying " << o.replay << " (" << rec.units.size() << " units)" << std::endl;
+  bridge::ReplayPacer pacer(o.speed, o.max_rate, t0);
+  for (const bridge::ReplayUnit& u : rec.units) {
+    if (g_stop) break;
+    pacer.wait(u);
+    const std::uint64_t before = pub.samples;
+    br.count("input.units");
+    br.count("input.bytes", u.bytes.size());
+    br.process(u.bytes, u.reference);
+    pacer.published(pub.samples - before);
+    stats.maybe_print(br);
+  }
+}
+
+void run_live(const Options& o, int fd, bool dated, bridge::Bridge& br, StatsClock& stats) {
+  bridge::UdpReceiver rx(fd);
+  std::cerr << "radreg-asterix: ready: listening on " << o.listen << (o.group.empty() ? "" : " group " + o.group)
+            << std::endl;
+  std::optional<Clock::time_point> last_rx;
+  std::uint64_t kernel_seen = 0, queue_seen = 0;
+  auto account_drops = [&] {
+    const std::uint64_t k = rx.kernel_drops(), q = rx.queue_drops();
+    if (k > kernel_seen) br.count("input.dropped.kernel_buffer_full", k - kernel_seen);
+    if (q > queue_seen) br.count("input.dropped.queue_full", q - queue_seen);
+    if (k > kernel_seen || q > queue_seen)
+      std::cerr << "radreg-asterix: warning: datagrams lost: " << k << " by the kernel (receive buffer full), " << q
+                << " by the bridge (queue full) so far\n";
+    kernel_seen = k;
+    queue_seen = q;
+  };
+  std::deque<bridge::UdpReceiver::Datagram> batch;
+  while (!g_stop) {
+    rx.take(batch, std::chrono::milliseconds(100));
+    for (const auto& d : batch) {
+      last_rx = Clock::now();
+      br.count("input.datagrams");
+      br.count("input.bytes", d.bytes.size());
+      br.process(d.bytes, dated ? std::nullopt : std::optional<Time>(d.wall));
+    }
+    batch.clear();
+    account_drops();
+    stats.maybe_print(br);
+    if (o.idle_exit > 0 && last_rx && Clock::now() - *last_rx > std::chrono::duration<double>(o.idle_exit)) break;
+  }
+  account_drops();
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string config_path, listen, group, iface, replay, format, date_arg, profiles_arg, stats_json;
-  double speed = 0.0, max_rate = 20000.0, idle_exit = 0.0, stats_period = 10.0, wait_timeout = 30.0;
-  int domain_arg = -1, wait_readers = -1, udp_port = -1;
+  Options o;
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto next = [&]() -> std::string {
-        if (i + 1 >= argc) {
-          usage();
-          std::exit(2);
-        }
-        return argv[++i];
-      };
-      if (a == "--config") config_path = next();
-      else if (a == "--listen") listen = next();
-      else if (a == "--group") group = next();
-      else if (a == "--interface") iface = next();
-      else if (a == "--replay") replay = next();
-      else if (a == "--format") format = next();
-      else if (a == "--speed") speed = std::stod(next());
-      else if (a == "--asap") speed = 0.0;
-      else if (a == "--max-rate") max_rate = std::stod(next());
-      else if (a == "--udp-port") udp_port = std::stoi(next());
-      else if (a == "--date") date_arg = next();
-      else if (a == "--domain") domain_arg = std::stoi(next());
-      else if (a == "--profiles") profiles_arg = next();
-      else if (a == "--wait-readers") wait_readers = std::stoi(next());
-      else if (a == "--wait-timeout") wait_timeout = std::stod(next());
-      else if (a == "--idle-exit") idle_exit = std::stod(next());
-      else if (a == "--stats-period") stats_period = std::stod(next());
-      else if (a == "--stats-json") stats_json = next();
-      else if (a == "--help" || a == "-h") {
-        usage();
-        return 0;
-      } else {
-        std::cerr << "radreg-asterix: unknown option " << a << "\n";
-        usage();
-        return 2;
-      }
-    }
-  } catch (const std::exception&) {
-    std::cerr << "radreg-asterix: bad option value\n";
+    o = parse_options(argc, argv);
+  } catch (const UsageError& e) {
+    std::cerr << "radreg-asterix: " << e.what() << "\n";
     usage();
     return 2;
   }
-  if (config_path.empty() || (listen.empty() == replay.empty()) || speed < 0 || max_rate <= 0 ||
-      (!group.empty() && listen.empty()) || (!format.empty() && format != "pcap" && format != "ast" && format != "gps")) {
+  if (o.help) {
     usage();
-    return 2;
+    return 0;
   }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
 
   bridge::BridgeConfig cfg;
   try {
-    cfg = bridge::load_bridge_config(config_path);
+    cfg = bridge::load_bridge_config(o.config_path);
   } catch (const std::exception& e) {
     std::cerr << "radreg-asterix: bad config: " << e.what() << "\n";
     return 2;
   }
   std::optional<Time> date;
-  if (!date_arg.empty() || cfg.date) {
-    const std::string d = !date_arg.empty() ? date_arg : *cfg.date;
+  if (!o.date_arg.empty() || cfg.date) {
+    const std::string d = !o.date_arg.empty() ? o.date_arg : *cfg.date;
     date = bridge::parse_date(d);
     if (!date) {
       std::cerr << "radreg-asterix: --date: expected YYYY-MM-DD, got \"" << d << "\"\n";
@@ -180,244 +270,40 @@ int main(int argc, char** argv) {
 
   try {
     // --- input set-up (before DDS, so that a bad file or address fails fast)
-    std::vector<std::uint8_t> file;
-    std::vector<Unit> units;
-    ax::PcapCapture cap;
-    ax::BlockRecording blocks;
-    if (!replay.empty()) {
-      file = read_file(replay);
-      if (format.empty()) {
-        const std::string ext = std::filesystem::path(replay).extension().string();
-        if (ext == ".pcap" || ext == ".cap") format = "pcap";
-        else if (ext == ".gps") format = "gps";
-        else if (ext == ".ast" || ext == ".asterix" || ext == ".raw") format = "ast";
-        else throw std::runtime_error(replay + ": unknown recording type (use --format pcap|ast|gps)");
-      }
-      std::optional<ax::DecodeError> err;
-      if (format == "pcap") {
-        cap = ax::parse_pcap(file);
-        err = cap.error;
-        for (const auto& d : cap.datagrams)
-          if (udp_port < 0 || d.dst_port == udp_port) units.push_back({d.payload, d.time, d.time});
-        std::cerr << "radreg-asterix: " << replay << ": " << cap.frames << " frames, " << cap.datagrams.size()
-                  << " UDP datagrams (" << units.size() << " replayed), skipped: " << cap.skipped_non_udp
-                  << " not UDP, " << cap.skipped_fragments << " fragments, " << cap.skipped_truncated << " truncated\n";
-      } else {
-        blocks = format == "gps" ? ax::parse_gps(file) : ax::parse_ast(file);
-        err = blocks.error;
-        for (const auto& b : blocks.blocks)
-          units.push_back({b.bytes, format == "gps" ? b.recording_tod_s : first_tod(b.bytes), std::nullopt});
-        std::cerr << "radreg-asterix: " << replay << ": " << units.size() << " data blocks\n";
-      }
-      if (err) std::cerr << "radreg-asterix: " << replay << ": recording parse stopped early: " << err->to_string() << "\n";
-      if (!date && format != "pcap")
-        std::cerr << "radreg-asterix: warning: no date (--date or \"date\" in the config): records of a " << format
-                  << " file cannot be timed and will be dropped\n";
-    }
-
-    int fd = -1;
-    if (!listen.empty()) {
-      in_addr addr{};
-      std::uint16_t port = 0;
-      if (!parse_host_port(listen, addr, port)) throw std::runtime_error("--listen: expected ADDR:PORT, got " + listen);
-      fd = socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-      if (fd < 0) throw std::runtime_error(std::string("socket: ") + std::strerror(errno));
-      const int one = 1;
-      setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
-      const int rcvbuf = 8 << 20;  // capped by net.core.rmem_max
-      setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &rcvbuf, sizeof rcvbuf);
-      sockaddr_in sa{};
-      sa.sin_family = AF_INET;
-      sa.sin_port = htons(port);
-      sa.sin_addr = addr;
-      if (bind(fd, reinterpret_cast<sockaddr*>(&sa), sizeof sa) != 0)
-        throw std::runtime_error("bind " + listen + ": " + std::strerror(errno));
-      if (!group.empty()) {
-        ip_mreq m{};
-        if (inet_pton(AF_INET, group.c_str(), &m.imr_multiaddr) != 1 || !IN_MULTICAST(ntohl(m.imr_multiaddr.s_addr)))
-          throw std::runtime_error("--group: not an IPv4 multicast address: " + group);
-        m.imr_interface.s_addr = htonl(INADDR_ANY);
-        if (!iface.empty() && inet_pton(AF_INET, iface.c_str(), &m.imr_interface) != 1)
-          throw std::runtime_error("--interface: not an IPv4 address: " + iface);
-        if (setsockopt(fd, IPPROTO_IP, IP_ADD_MEMBERSHIP, &m, sizeof m) != 0)
-          throw std::runtime_error("joining " + group + ": " + std::strerror(errno));
-      }
-    }
+    Recording rec;
+    if (!o.replay.empty()) load_recording(o, date.has_value(), rec);
+    const int fd = o.listen.empty() ? -1 : bridge::open_udp_socket(o.listen, o.group, o.iface);
 
     // --- DDS
-    radreg::dds::NodeOptions o;
-    o.domain_id = domain_arg >= 0 ? domain_arg : cfg.domain_id;
-    o.profiles_file = !profiles_arg.empty() ? profiles_arg : cfg.profiles_file;
-    o.participant_profile = cfg.participant_profile;
-    o.name = "radreg-asterix";
-    radreg::dds::Node node(o);
-    using radreg::dds::fdds::TypeSupport;
-    auto* w_plot = node.writer(node.topic(radreg::dds::kTopicRadarPlot, TypeSupport(new msg::RadarPlotPubSubType())),
-                               radreg::dds::Stream::kSamples, 5000);
-    auto* w_adsb = node.writer(node.topic(radreg::dds::kTopicAdsbReport, TypeSupport(new msg::AdsbReportPubSubType())),
-                               radreg::dds::Stream::kSamples, 5000);
-    if (wait_readers < 0) wait_readers = replay.empty() ? 0 : 1;
-    if (wait_readers > 0) {
-      const auto to = std::chrono::milliseconds(static_cast<long long>(wait_timeout * 1000));
-      if (!radreg::dds::Node::wait_matched(w_plot, wait_readers, to) ||
-          !radreg::dds::Node::wait_matched(w_adsb, wait_readers, to)) {
-        std::cerr << "radreg-asterix: no reader matched within " << wait_timeout << " s on domain " << o.domain_id
-                  << "\n";
-        return 3;
-      }
+    radreg::dds::NodeOptions no;
+    no.domain_id = o.domain >= 0 ? o.domain : cfg.domain_id;
+    no.profiles_file = !o.profiles.empty() ? o.profiles : cfg.profiles_file;
+    no.participant_profile = cfg.participant_profile;
+    no.name = "radreg-asterix";
+    Publisher pub(no);
+    const int wait_readers = o.wait_readers >= 0 ? o.wait_readers : o.replay.empty() ? 0 : 1;
+    if (wait_readers > 0 && !pub.wait_readers(wait_readers, o.wait_timeout)) {
+      std::cerr << "radreg-asterix: no reader matched within " << o.wait_timeout << " s on domain " << no.domain_id
+                << "\n";
+      return 3;
     }
 
     bridge::Bridge br(cfg, date, std::cerr);
-    std::uint64_t write_failed = 0, samples = 0;
-    br.set_sinks(
-        [&](const RadarPlot& p) {
-          msg::RadarPlot m = radreg::dds::to_msg(p);
-          if (!w_plot->write(&m)) {
-            ++write_failed;
-            br.count("dds.plot.write_failed");
-          }
-          ++samples;
-        },
-        [&](const AdsbReport& a) {
-          msg::AdsbReport m = radreg::dds::to_msg(a);
-          if (!w_adsb->write(&m)) {
-            ++write_failed;
-            br.count("dds.adsb.write_failed");
-          }
-          ++samples;
-        });
-
+    pub.connect(br);
     const auto t0 = Clock::now();
-    auto next_stats = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(stats_period));
-    auto maybe_stats = [&] {
-      if (stats_period <= 0 || Clock::now() < next_stats) return;
-      std::cerr << "radreg-asterix: " << br.brief() << "\n";
-      next_stats += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(stats_period));
-    };
-
-    if (!replay.empty()) {
-      std::cerr << "radreg-asterix: ready: replaying " << replay << " (" << units.size() << " units)" << std::endl;
-      std::optional<double> pace0, prev_pace;
-      double unwrap = 0.0;
-      const double min_gap = 1.0 / max_rate;
-      auto slot = t0;
-      for (const Unit& u : units) {
-        if (g_stop) break;
-        if (speed > 0 && u.pace_s) {
-          double p = *u.pace_s + unwrap;
-          if (prev_pace && p < *prev_pace - 43200.0) {  // time of day rolled over midnight
-            unwrap += 86400.0;
-            p += 86400.0;
-          }
-          prev_pace = p;
-          if (!pace0) pace0 = p;
-          const auto due = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>((p - *pace0) / speed));
-          std::this_thread::sleep_until(std::max(due, slot));
-        } else {
-          std::this_thread::sleep_until(slot);
-        }
-        const std::uint64_t before = samples;
-        br.count("input.units");
-        br.count("input.bytes", u.bytes.size());
-        br.process(u.bytes, u.reference);
-        slot = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                  std::chrono::duration<double>(min_gap * static_cast<double>(samples - before)));
-        maybe_stats();
-      }
-    } else {
-      // A receiver thread only drains the socket into a queue, so that a slow DDS write never
-      // makes the kernel drop datagrams; the kernel's own drop count (SO_RXQ_OVFL) is reported.
-      const int one = 1;
-      setsockopt(fd, SOL_SOCKET, SO_RXQ_OVFL, &one, sizeof one);
-      struct Datagram {
-        std::vector<std::uint8_t> bytes;
-        Time wall = 0.0;
-      };
-      constexpr std::size_t kMaxQueue = 200000;
-      std::mutex mu;
-      std::condition_variable cv;
-      std::deque<Datagram> queue;
-      std::atomic<bool> rx_stop{false};
-      std::atomic<std::uint64_t> kernel_drops{0}, queue_drops{0};
-      std::thread rx([&] {
-        std::vector<std::uint8_t> buf(65536);
-        alignas(cmsghdr) char control[CMSG_SPACE(sizeof(std::uint32_t))];
-        while (!rx_stop && !g_stop) {
-          pollfd pfd{fd, POLLIN, 0};
-          if (poll(&pfd, 1, 100) <= 0 || !(pfd.revents & POLLIN)) continue;
-          for (;;) {
-            iovec iov{buf.data(), buf.size()};
-            msghdr mh{};
-            mh.msg_iov = &iov;
-            mh.msg_iovlen = 1;
-            mh.msg_control = control;
-            mh.msg_controllen = sizeof control;
-            const ssize_t len = recvmsg(fd, &mh, MSG_DONTWAIT);
-            if (len < 0) break;
-            for (cmsghdr* c = CMSG_FIRSTHDR(&mh); c; c = CMSG_NXTHDR(&mh, c))
-              if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_RXQ_OVFL) {
-                std::uint32_t v = 0;
-                std::memcpy(&v, CMSG_DATA(c), sizeof v);
-                kernel_drops = v;  // cumulative
-              }
-            std::lock_guard lk(mu);
-            if (queue.size() >= kMaxQueue) {
-              ++queue_drops;
-              continue;
-            }
-            queue.push_back({std::vector<std::uint8_t>(buf.begin(), buf.begin() + len), wall_now()});
-          }
-          cv.notify_one();
-        }
-      });
-      std::cerr << "radreg-asterix: ready: listening on " << listen << (group.empty() ? "" : " group " + group)
-                << std::endl;
-      std::optional<Clock::time_point> last_rx;
-      std::uint64_t kernel_seen = 0, queue_seen = 0;
-      auto account_drops = [&] {
-        const std::uint64_t k = kernel_drops, q = queue_drops;
-        if (k > kernel_seen) br.count("input.dropped.kernel_buffer_full", k - kernel_seen);
-        if (q > queue_seen) br.count("input.dropped.queue_full", q - queue_seen);
-        if (k > kernel_seen || q > queue_seen)
-          std::cerr << "radreg-asterix: warning: datagrams lost: " << k << " by the kernel (receive buffer full), " << q
-                    << " by the bridge (queue full) so far\n";
-        kernel_seen = k;
-        queue_seen = q;
-      };
-      std::deque<Datagram> batch;
-      while (!g_stop) {
-        {
-          std::unique_lock lk(mu);
-          cv.wait_for(lk, std::chrono::milliseconds(100), [&] { return !queue.empty(); });
-          batch.swap(queue);
-        }
-        for (const Datagram& d : batch) {
-          last_rx = Clock::now();
-          br.count("input.datagrams");
-          br.count("input.bytes", d.bytes.size());
-          br.process(d.bytes, date ? std::nullopt : std::optional<Time>(d.wall));
-        }
-        batch.clear();
-        account_drops();
-        maybe_stats();
-        if (idle_exit > 0 && last_rx && Clock::now() - *last_rx > std::chrono::duration<double>(idle_exit)) break;
-      }
-      rx_stop = true;
-      rx.join();
-      account_drops();
-      close(fd);
-    }
-    w_plot->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
-    w_adsb->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
+    StatsClock stats(o.stats_period, t0);
+    if (!o.replay.empty()) run_replay(o, rec, br, pub, stats, t0);
+    else run_live(o, fd, date.has_value(), br, stats);
+    pub.flush();
     const double secs = std::chrono::duration<double>(Clock::now() - t0).count();
-    std::cerr << br.summary() << "radreg-asterix: " << samples << " samples published in " << secs << " s, "
-              << write_failed << " write failures\n";
-    if (!stats_json.empty()) {
-      std::ofstream out(stats_json);
+    std::cerr << br.summary() << "radreg-asterix: " << pub.samples << " samples published in " << secs << " s, "
+              << pub.write_failed << " write failures\n";
+    if (!o.stats_json.empty()) {
+      std::ofstream out(o.stats_json);
       out << br.counters_json() << "\n";
-      if (!out) throw std::runtime_error(stats_json + ": cannot write");
+      if (!out) throw std::runtime_error(o.stats_json + ": cannot write");
     }
-    return write_failed == 0 ? 0 : 1;
+    return pub.write_failed == 0 ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "radreg-asterix: " << e.what() << "\n";
     return 1;

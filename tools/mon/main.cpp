@@ -13,8 +13,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/args.hpp"
 #include "dds/adapter.hpp"
 #include "dds/node.hpp"
+#include "dds/reader.hpp"
+#include "dds/status.hpp"
 #include "radregPubSubTypes.h"
 
 namespace rd = radreg::dds;
@@ -29,20 +32,6 @@ struct State {
   std::map<std::string, radreg::msg::DaemonStatus> status;  // by instance
   std::map<std::uint32_t, BiasEstimate> bias;                // by sensor
 };
-
-template <class Msg, class Fn>
-struct Listener : rd::fdds::DataReaderListener {
-  explicit Listener(Fn f) : fn(std::move(f)) {}
-  void on_data_available(rd::fdds::DataReader* r) override {
-    rd::fdds::SampleInfo info;
-    Msg m;
-    while (r->take_next_sample(&m, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
-      if (info.valid_data) fn(m);
-  }
-  Fn fn;
-};
-template <class Msg, class Fn>
-auto listener(Fn f) { return std::make_unique<Listener<Msg, Fn>>(std::move(f)); }
 
 nlohmann::json snapshot(State& st) {
   std::lock_guard lk(st.mu);
@@ -107,7 +96,7 @@ std::string table(const nlohmann::json& j) {
     }
     os << "\ninput:";
     for (const auto& [name, v] : i["counters"].items())
-      if (v.get<std::uint64_t>() > 0 || name.find(".received") != std::string::npos) os << "  " << name << "=" << v;
+      if (v.get<std::uint64_t>() > 0 || rd::is_received_counter(name)) os << "  " << name << "=" << v;
     os << "\n\n";
   }
   if (j["instances"].empty()) os << "waiting for a radregd on this domain...\n";
@@ -122,15 +111,19 @@ int main(int argc, char** argv) {
   std::string profiles;
   bool once = false, json = false;
   double timeout = 10;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string { if (i + 1 >= argc) { usage(); std::exit(2); } return argv[++i]; };
-    if (a == "--domain") domain = std::stoi(next());
-    else if (a == "--profiles") profiles = next();
-    else if (a == "--once") once = true;
-    else if (a == "--json") json = true;
-    else if (a == "--timeout") timeout = std::stod(next());
-    else { usage(); return 2; }
+  try {
+    for (radreg::Args a(argc, argv); a.next();) {
+      if (a.is("--domain")) domain = a.int_value();
+      else if (a.is("--profiles")) profiles = a.value();
+      else if (a.is("--once")) once = true;
+      else if (a.is("--json")) json = true;
+      else if (a.is("--timeout")) timeout = a.double_value();
+      else throw radreg::UsageError("unknown option " + a.flag());
+    }
+  } catch (const radreg::UsageError& e) {
+    std::cerr << "radreg-mon: " << e.what() << "\n";
+    usage();
+    return 2;
   }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -143,11 +136,11 @@ int main(int argc, char** argv) {
     rd::Node node(o);
     auto* ts = node.topic(rd::kTopicDaemonStatus, rd::fdds::TypeSupport(new radreg::msg::DaemonStatusPubSubType()));
     auto* tb = node.topic(rd::kTopicBiasEstimate, rd::fdds::TypeSupport(new radreg::msg::BiasEstimatePubSubType()));
-    auto ls = listener<radreg::msg::DaemonStatus>([&](const radreg::msg::DaemonStatus& m) {
+    auto ls = rd::make_listener<radreg::msg::DaemonStatus>([&](const radreg::msg::DaemonStatus& m) {
       std::lock_guard lk(st.mu);
       st.status[m.instance().to_string()] = m;
     });
-    auto lb = listener<radreg::msg::BiasEstimate>([&](const radreg::msg::BiasEstimate& m) {
+    auto lb = rd::make_listener<radreg::msg::BiasEstimate>([&](const radreg::msg::BiasEstimate& m) {
       std::lock_guard lk(st.mu);
       st.bias[m.sensor_id()] = rd::from_msg(m);
     });

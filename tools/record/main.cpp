@@ -10,9 +10,11 @@
 #include <mutex>
 #include <thread>
 
+#include "common/args.hpp"
 #include "io/recording.hpp"
 #include "dds/adapter.hpp"
 #include "dds/node.hpp"
+#include "dds/reader.hpp"
 #include "radregPubSubTypes.h"
 
 using namespace radreg;
@@ -35,22 +37,6 @@ struct Sink {
   void touch() { last_ns = std::chrono::steady_clock::now().time_since_epoch().count(); }
 };
 
-template <class Msg, class Fn>
-class Listener : public radreg::dds::fdds::DataReaderListener {
- public:
-  explicit Listener(Fn fn) : fn_(std::move(fn)) {}
-  void on_data_available(radreg::dds::fdds::DataReader* r) override {
-    radreg::dds::fdds::SampleInfo info;
-    while (r->take_next_sample(&m_, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
-      if (info.valid_data) fn_(m_);
-  }
- private:
-  Fn fn_;
-  Msg m_;
-};
-template <class Msg, class Fn>
-std::unique_ptr<radreg::dds::fdds::DataReaderListener> listener(Fn fn) { return std::make_unique<Listener<Msg, Fn>>(std::move(fn)); }
-
 void usage() {
   std::cerr << "usage: radreg-record --out FILE [--domain N] [--profiles XML] [--duration S] [--idle-exit S]\n";
 }
@@ -60,15 +46,19 @@ int main(int argc, char** argv) {
   std::string out_path, profiles;
   int domain = 0;
   double duration = 0, idle_exit = 0;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string { if (i + 1 >= argc) { usage(); std::exit(2); } return argv[++i]; };
-    if (a == "--out") out_path = next();
-    else if (a == "--domain") domain = std::stoi(next());
-    else if (a == "--profiles") profiles = next();
-    else if (a == "--duration") duration = std::stod(next());
-    else if (a == "--idle-exit") idle_exit = std::stod(next());
-    else { usage(); return 2; }
+  try {
+    for (Args a(argc, argv); a.next();) {
+      if (a.is("--out")) out_path = a.value();
+      else if (a.is("--domain")) domain = a.int_value();
+      else if (a.is("--profiles")) profiles = a.value();
+      else if (a.is("--duration")) duration = a.double_value();
+      else if (a.is("--idle-exit")) idle_exit = a.double_value();
+      else throw UsageError("unknown option " + a.flag());
+    }
+  } catch (const UsageError& e) {
+    std::cerr << "radreg-record: " << e.what() << "\n";
+    usage();
+    return 2;
   }
   if (out_path.empty()) { usage(); return 2; }
   std::signal(SIGINT, on_signal);
@@ -86,15 +76,15 @@ int main(int argc, char** argv) {
     auto* t_track = node.topic(radreg::dds::kTopicFilteredTrack, radreg::dds::fdds::TypeSupport(new msg::FilteredTrackPubSubType()));
     auto* t_bias = node.topic(radreg::dds::kTopicBiasEstimate, radreg::dds::fdds::TypeSupport(new msg::BiasEstimatePubSubType()));
     auto* t_status = node.topic(radreg::dds::kTopicDaemonStatus, radreg::dds::fdds::TypeSupport(new msg::DaemonStatusPubSubType()));
-    auto lt = listener<msg::FilteredTrack>([&](const msg::FilteredTrack& m) {
+    auto lt = radreg::dds::make_listener<msg::FilteredTrack>([&](const msg::FilteredTrack& m) {
       auto j = to_json(radreg::dds::from_msg(m));
       j["plot_received_unix_s"] = m.plot_received_unix_s();
       sink.line(j);
       ++sink.tracks;
       sink.touch();
     });
-    auto lb = listener<msg::BiasEstimate>([&](const msg::BiasEstimate& m) { sink.line(to_json(radreg::dds::from_msg(m))); ++sink.biases; });
-    auto ls = listener<msg::DaemonStatus>([&](const msg::DaemonStatus& m) {
+    auto lb = radreg::dds::make_listener<msg::BiasEstimate>([&](const msg::BiasEstimate& m) { sink.line(to_json(radreg::dds::from_msg(m))); ++sink.biases; });
+    auto ls = radreg::dds::make_listener<msg::DaemonStatus>([&](const msg::DaemonStatus& m) {
       nlohmann::json j{{"topic", "DaemonStatus"}, {"instance", m.instance()}, {"t", m.time_unix_s()},
                        {"uptime_s", m.uptime_s()}, {"latency_p50_us", m.latency_p50_us()},
                        {"latency_p99_us", m.latency_p99_us()}, {"latency_max_us", m.latency_max_us()}};
@@ -102,7 +92,7 @@ int main(int argc, char** argv) {
       sink.line(j);
       ++sink.status;
     });
-    auto* r_track = node.reader(t_track, radreg::dds::Stream::kTracks, lt.get(), 2000);
+    node.reader(t_track, radreg::dds::Stream::kTracks, lt.get(), 2000);
     node.reader(t_bias, radreg::dds::Stream::kState, lb.get());
     node.reader(t_status, radreg::dds::Stream::kState, ls.get());
     const auto t0 = std::chrono::steady_clock::now();
@@ -117,12 +107,11 @@ int main(int argc, char** argv) {
         break;
     }
     // FilteredTrack is best-effort: say how many the network lost (gaps in each writer's sequence)
-    radreg::dds::fdds::SampleLostStatus lost;
-    r_track->get_sample_lost_status(lost);
+    const std::uint64_t lost = lt->lost();
     node.participant()->delete_contained_entities();
     std::lock_guard lk(sink.mu);
     sink.out.flush();
-    std::cerr << "radreg-record: " << sink.tracks << " tracks (" << lost.total_count << " lost on the way), "
+    std::cerr << "radreg-record: " << sink.tracks << " tracks (" << lost << " lost on the way), "
               << sink.biases << " bias estimates, " << sink.status << " status samples\n";
     return 0;
   } catch (const std::exception& e) {

@@ -13,6 +13,7 @@
 #include "asterix/bridge.hpp"
 #include "asterix/encoder.hpp"
 #include "asterix/recording.hpp"
+#include "asterix/replay.hpp"
 
 using namespace radreg;
 namespace ax = radreg::asterix;
@@ -69,7 +70,8 @@ struct Replay {
   nlohmann::json stats;
 };
 
-/// Replays a .gps recording block by block, each with its trailer's recording time.
+/// Replays a .gps recording block by block, each with its trailer's recording time, as
+/// radreg-asterix does (bridge::gps_units).
 Replay replay_gps(const std::string& path) {
   Replay out;
   const auto file = read_file(path);
@@ -85,12 +87,14 @@ Replay replay_gps(const std::string& path) {
         out.recording_times.push_back(recorded);
       },
       [](const AdsbReport&) { ADD_FAILURE() << "no ADS-B in this file"; });
-  for (const auto& b : rec.blocks) {
-    const ax::DecodeResult d = ax::decode(b.bytes);
+  const std::vector<bridge::ReplayUnit> units = bridge::gps_units(rec);
+  EXPECT_EQ(units.size(), rec.blocks.size());
+  for (const auto& u : units) {
+    const ax::DecodeResult d = ax::decode(u.bytes);
     for (const auto& r : d.records) (r.category == 1 ? out.cat001_records : out.cat002_records) += 1;
     ++out.blocks;
-    recorded = *day + *b.recording_tod_s;  // the recording does not cross midnight
-    br.process(b.bytes, bridge::TimeReference{std::nullopt, b.recording_tod_s});
+    recorded = *day + *u.reference.recording_tod_s;  // the recording does not cross midnight
+    br.process(u.bytes, u.reference);
   }
   out.counters = br.counters();
   out.stats = nlohmann::json::parse(br.counters_json());
@@ -339,4 +343,47 @@ TEST(Bridge, Cat002MessagesAreCountedByTypeNotPublished) {
   const auto stats = nlohmann::json::parse(br.counters_json());
   EXPECT_DOUBLE_EQ(stats.at("scans").at("20/130").at("mean_interval_s").get<double>(), 4.0);
   EXPECT_NE(br.brief().find("cat002 9"), std::string::npos) << br.brief();
+}
+
+TEST(Replay, GpsBlocksTakeTheirTrailerTimeAsTimeReference) {
+  // A .gps block's trailer time of day is the reference of its CAT001 truncated times: a plot
+  // before any full time of day is timed by it (without it, dropped as no_time_reference).
+  const auto day = bridge::parse_date(kDate);
+  ax::cat001::Record plot;
+  plot.data_source = ax::DataSourceId{20, 130};
+  plot.descriptor = ax::cat001::TargetReportDescriptor{};
+  plot.polar = ax::PolarPosition{50.0, 10.0};
+  plot.truncated_time_of_day_s = 10.5;  // 66058.5 = 129 x 512 + 10.5
+  std::vector<std::uint8_t> bytes;
+  ASSERT_FALSE(ax::encode_block(std::span<const ax::cat001::Record>(&plot, 1), bytes));
+  ax::BlockRecording rec;
+  rec.blocks.push_back(ax::RecordedBlock{bytes, 2200, 66060.0});
+  const auto units = bridge::gps_units(rec);
+  ASSERT_EQ(units.size(), 1u);
+  EXPECT_EQ(units[0].reference.recording_tod_s, std::optional<double>(66060.0));
+  EXPECT_FALSE(units[0].reference.external);
+  EXPECT_EQ(units[0].pace_s, std::optional<double>(66060.0));
+  Harness h(config(20, 130, kInventedSpanishSite), day);
+  h.br.process(units[0].bytes, units[0].reference);
+  ASSERT_EQ(h.plots.size(), 1u);
+  EXPECT_DOUBLE_EQ(h.plots[0].time, *day + 129 * 512.0 + 10.5);
+  EXPECT_EQ(h.br.counter("cat001.dropped.no_time_reference"), 0u);
+  // .ast blocks have no recording time: no reference
+  const auto ast = bridge::ast_units(rec);
+  ASSERT_EQ(ast.size(), 1u);
+  EXPECT_FALSE(ast[0].reference.recording_tod_s);
+  EXPECT_FALSE(ast[0].reference.external);
+}
+
+TEST(Replay, PacingFollowsTheTimeOfDayOverMidnight) {
+  using Clock = bridge::ReplayPacer::Clock;
+  const auto t0 = Clock::now() + std::chrono::hours(1);  // far ahead: the slot never decides
+  bridge::ReplayPacer pacer(2.0, 1e9, t0);
+  bridge::ReplayUnit u;
+  u.pace_s = 86399.0;
+  EXPECT_EQ(pacer.due(u), t0);
+  u.pace_s = 1.0;  // two seconds later, on the next day: one second at twice the speed
+  EXPECT_EQ(pacer.due(u), t0 + std::chrono::seconds(1));
+  u.pace_s = 0.5;  // a small step back stays on that day
+  EXPECT_EQ(pacer.due(u), t0 + std::chrono::milliseconds(750));
 }
