@@ -237,17 +237,8 @@ void run_live(const Options& o, int fd, bool dated, bridge::Bridge& br, StatsClo
 
 int main(int argc, char** argv) {
   Options o;
-  try {
-    o = parse_options(argc, argv);
-  } catch (const UsageError& e) {
-    std::cerr << "radreg-asterix: " << e.what() << "\n";
-    usage();
-    return 2;
-  }
-  if (o.help) {
-    usage();
-    return 0;
-  }
+  if (const int rc = parse_command_line("radreg-asterix", usage, [&] { return parse_options(argc, argv); }, o); rc >= 0)
+    return rc;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
 

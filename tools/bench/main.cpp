@@ -113,17 +113,8 @@ int run_sections(Env& env) {
 
 int main(int argc, char** argv) {
   Options opt;
-  try {
-    opt = parse_options(argc, argv);
-  } catch (const UsageError& e) {
-    std::cerr << "radreg-bench: " << e.what() << "\n";
-    usage();
-    return 2;
-  }
-  if (opt.help) {
-    usage();
-    return 0;
-  }
+  if (const int rc = parse_command_line("radreg-bench", usage, [&] { return parse_options(argc, argv); }, opt); rc >= 0)
+    return rc;
   setenv("SKIP_DEFAULT_XML_FILE", "1", 1);
   const fs::path self = fs::read_symlink("/proc/self/exe");
   if (opt.build_dir.empty()) opt.build_dir = self.parent_path().parent_path().string();

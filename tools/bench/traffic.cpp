@@ -26,15 +26,9 @@ Icao24 address(int slot, std::int64_t gen) {
 }  // namespace
 
 PolarError bench_radar_error() {
-  PolarError e;
-  e.range_offset_m = 120.0;
-  e.range_gain = 1.0 + 2e-4;
-  e.azimuth_offset_deg = 0.12;
-  e.elevation_offset_deg = 0.08;
-  e.range_sigma_m = 40.0;
-  e.azimuth_sigma_deg = 0.06;
-  e.elevation_sigma_deg = 0.10;
-  return e;
+  return PolarError{.range_offset_m = 120.0, .range_gain = 1.0 + 2e-4, .azimuth_offset_deg = 0.12,
+                    .elevation_offset_deg = 0.08, .time_offset_s = 0.0, .range_sigma_m = 40.0,
+                    .azimuth_sigma_deg = 0.06, .elevation_sigma_deg = 0.10, .drift_per_hour = {}, .steps = {}};
 }
 
 Traffic::Traffic(TrafficConfig c) : c_(std::move(c)) {

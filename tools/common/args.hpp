@@ -7,9 +7,11 @@
 //     else throw UsageError("unknown option " + a.flag());
 //   }
 //
-// A missing or malformed value throws UsageError naming the flag.
+// A missing or malformed value throws UsageError naming the flag. parse_command_line() turns
+// that, and --help, into the tool's exit.
 #pragma once
 
+#include <iostream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -64,5 +66,24 @@ class Args {
   int i_ = 0;
   std::string flag_;
 };
+
+/// Runs `parse` (which throws UsageError) into `out`. Returns the exit code when the tool stops
+/// here: 2 for a command line it cannot take ("<tool>: <why>" and the usage on stderr), 0 for
+/// --help (out.help set by parse: the usage); -1 when it goes on.
+template <class Options, class Parse>
+int parse_command_line(const char* tool, void (*usage)(), Parse parse, Options& out) {
+  try {
+    out = parse();
+  } catch (const UsageError& e) {
+    std::cerr << tool << ": " << e.what() << "\n";
+    usage();
+    return 2;
+  }
+  if (out.help) {
+    usage();
+    return 0;
+  }
+  return -1;
+}
 
 }  // namespace radreg
