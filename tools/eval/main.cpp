@@ -8,6 +8,7 @@
 // Offline runs: offline.hpp. Report keys: tools/eval/README.md.
 #include <iostream>
 
+#include "common/args.hpp"
 #include "io/recording.hpp"
 #include "io/scenario_file.hpp"
 #include "offline.hpp"
@@ -29,29 +30,27 @@ void usage() {
 int main(int argc, char** argv) {
   std::string scenario_path, tracks_path, config_path, methods_arg, plots_dir;
   bool json = false, verbose = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        usage();
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (a == "--scenario") scenario_path = next();
-    else if (a == "--tracks") tracks_path = next();
-    else if (a == "--config") config_path = next();
-    else if (a == "--methods") methods_arg = next();
-    else if (a == "--plots") plots_dir = next();
-    else if (a == "--json") json = true;
-    else if (a == "--verbose") verbose = true;
-    else if (a == "--help" || a == "-h") {
-      usage();
-      return 0;
-    } else {
-      usage();
-      return 2;
+  bool help = false;
+  try {
+    for (Args a(argc, argv); a.next();) {
+      if (a.is("--scenario")) scenario_path = a.value();
+      else if (a.is("--tracks")) tracks_path = a.value();
+      else if (a.is("--config")) config_path = a.value();
+      else if (a.is("--methods")) methods_arg = a.value();
+      else if (a.is("--plots")) plots_dir = a.value();
+      else if (a.is("--json")) json = true;
+      else if (a.is("--verbose")) verbose = true;
+      else if (a.is("--help") || a.is("-h")) help = true;
+      else throw UsageError("unknown option " + a.flag());
     }
+  } catch (const UsageError& e) {
+    std::cerr << "radreg-eval: " << e.what() << "\n";
+    usage();
+    return 2;
+  }
+  if (help) {
+    usage();
+    return 0;
   }
   if (scenario_path.empty()) {
     usage();

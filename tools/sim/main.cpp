@@ -16,6 +16,7 @@
 #include <iostream>
 #include <thread>
 
+#include "common/args.hpp"
 #include "asterix/encoder.hpp"
 #include "asterix/time_of_day.hpp"
 #include "io/json_reader.hpp"
@@ -136,24 +137,25 @@ int main(int argc, char** argv) {
   double speed = 1.0, max_rate = 20000.0;
   bool asap = false;
   int domain = 0, wait_readers = 1;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) { usage(); std::exit(2); }
-      return argv[++i];
-    };
-    if (a == "--scenario") scenario_path = next();
-    else if (a == "--speed") speed = std::stod(next());
-    else if (a == "--asap") asap = true;
-    else if (a == "--max-rate") max_rate = std::stod(next());
-    else if (a == "--domain") domain = std::stoi(next());
-    else if (a == "--profiles") profiles = next();
-    else if (a == "--wait-readers") wait_readers = std::stoi(next());
-    else if (a == "--out") out_path = next();
-    else if (a == "--asterix") asterix_dest = next();
-    else if (a == "--sac") sac = std::stoi(next());
-    else if (a == "--sic") sic = std::stoi(next());
-    else { usage(); return 2; }
+  try {
+    for (Args a(argc, argv); a.next();) {
+      if (a.is("--scenario")) scenario_path = a.value();
+      else if (a.is("--speed")) speed = a.double_value();
+      else if (a.is("--asap")) asap = true;
+      else if (a.is("--max-rate")) max_rate = a.double_value();
+      else if (a.is("--domain")) domain = a.int_value();
+      else if (a.is("--profiles")) profiles = a.value();
+      else if (a.is("--wait-readers")) wait_readers = a.int_value();
+      else if (a.is("--out")) out_path = a.value();
+      else if (a.is("--asterix")) asterix_dest = a.value();
+      else if (a.is("--sac")) sac = a.int_value();
+      else if (a.is("--sic")) sic = a.int_value();
+      else throw UsageError("unknown option " + a.flag());
+    }
+  } catch (const UsageError& e) {
+    std::cerr << "radreg-sim: " << e.what() << "\n";
+    usage();
+    return 2;
   }
   if (scenario_path.empty() || speed <= 0 || max_rate <= 0 || sac < 0 || sac > 255 || sic < 0 || sic > 255 ||
       (!asterix_dest.empty() && !out_path.empty())) { usage(); return 2; }
