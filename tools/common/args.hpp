@@ -67,18 +67,25 @@ class Args {
   std::string flag_;
 };
 
-/// Runs `parse` (which throws UsageError) into `out`. Returns the exit code when the tool stops
-/// here: 2 for a command line it cannot take ("<tool>: <why>" and the usage on stderr), 0 for
-/// --help (out.help set by parse: the usage); -1 when it goes on.
-template <class Options, class Parse>
-int parse_command_line(const char* tool, void (*usage)(), Parse parse, Options& out) {
+/// Runs `parse` (which throws UsageError). Returns 2 after printing "<tool>: <why>" and the
+/// usage on stderr when it throws (the tool's exit code), -1 when the tool goes on.
+template <class Parse>
+int parse_arguments(const char* tool, void (*usage)(), Parse parse) {
   try {
-    out = parse();
+    parse();
   } catch (const UsageError& e) {
     std::cerr << tool << ": " << e.what() << "\n";
     usage();
     return 2;
   }
+  return -1;
+}
+
+/// The same for a `parse` that returns the tool's options into `out`; with out.help set (--help)
+/// it prints the usage and returns 0.
+template <class Options, class Parse>
+int parse_command_line(const char* tool, void (*usage)(), Parse parse, Options& out) {
+  if (const int rc = parse_arguments(tool, usage, [&] { out = parse(); }); rc >= 0) return rc;
   if (out.help) {
     usage();
     return 0;

@@ -31,23 +31,21 @@ int main(int argc, char** argv) {
   std::string scenario_path, tracks_path, config_path, methods_arg, plots_dir;
   bool json = false, verbose = false;
   bool help = false;
-  try {
-    for (Args a(argc, argv); a.next();) {
-      if (a.is("--scenario")) scenario_path = a.value();
-      else if (a.is("--tracks")) tracks_path = a.value();
-      else if (a.is("--config")) config_path = a.value();
-      else if (a.is("--methods")) methods_arg = a.value();
-      else if (a.is("--plots")) plots_dir = a.value();
-      else if (a.is("--json")) json = true;
-      else if (a.is("--verbose")) verbose = true;
-      else if (a.is("--help") || a.is("-h")) help = true;
-      else throw UsageError("unknown option " + a.flag());
-    }
-  } catch (const UsageError& e) {
-    std::cerr << "radreg-eval: " << e.what() << "\n";
-    usage();
-    return 2;
-  }
+  if (const int rc = parse_arguments("radreg-eval", usage, [&] {
+        for (Args a(argc, argv); a.next();) {
+          if (a.is("--scenario")) scenario_path = a.value();
+          else if (a.is("--tracks")) tracks_path = a.value();
+          else if (a.is("--config")) config_path = a.value();
+          else if (a.is("--methods")) methods_arg = a.value();
+          else if (a.is("--plots")) plots_dir = a.value();
+          else if (a.is("--json")) json = true;
+          else if (a.is("--verbose")) verbose = true;
+          else if (a.is("--help") || a.is("-h")) help = true;
+          else throw UsageError("unknown option " + a.flag());
+        }
+      });
+      rc >= 0)
+    return rc;
   if (help) {
     usage();
     return 0;

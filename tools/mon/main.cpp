@@ -111,20 +111,18 @@ int main(int argc, char** argv) {
   std::string profiles;
   bool once = false, json = false;
   double timeout = 10;
-  try {
-    for (radreg::Args a(argc, argv); a.next();) {
-      if (a.is("--domain")) domain = a.int_value();
-      else if (a.is("--profiles")) profiles = a.value();
-      else if (a.is("--once")) once = true;
-      else if (a.is("--json")) json = true;
-      else if (a.is("--timeout")) timeout = a.double_value();
-      else throw radreg::UsageError("unknown option " + a.flag());
-    }
-  } catch (const radreg::UsageError& e) {
-    std::cerr << "radreg-mon: " << e.what() << "\n";
-    usage();
-    return 2;
-  }
+  if (const int rc = radreg::parse_arguments("radreg-mon", usage, [&] {
+        for (radreg::Args a(argc, argv); a.next();) {
+          if (a.is("--domain")) domain = a.int_value();
+          else if (a.is("--profiles")) profiles = a.value();
+          else if (a.is("--once")) once = true;
+          else if (a.is("--json")) json = true;
+          else if (a.is("--timeout")) timeout = a.double_value();
+          else throw radreg::UsageError("unknown option " + a.flag());
+        }
+      });
+      rc >= 0)
+    return rc;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {

@@ -46,20 +46,18 @@ int main(int argc, char** argv) {
   std::string out_path, profiles;
   int domain = 0;
   double duration = 0, idle_exit = 0;
-  try {
-    for (Args a(argc, argv); a.next();) {
-      if (a.is("--out")) out_path = a.value();
-      else if (a.is("--domain")) domain = a.int_value();
-      else if (a.is("--profiles")) profiles = a.value();
-      else if (a.is("--duration")) duration = a.double_value();
-      else if (a.is("--idle-exit")) idle_exit = a.double_value();
-      else throw UsageError("unknown option " + a.flag());
-    }
-  } catch (const UsageError& e) {
-    std::cerr << "radreg-record: " << e.what() << "\n";
-    usage();
-    return 2;
-  }
+  if (const int rc = parse_arguments("radreg-record", usage, [&] {
+        for (Args a(argc, argv); a.next();) {
+          if (a.is("--out")) out_path = a.value();
+          else if (a.is("--domain")) domain = a.int_value();
+          else if (a.is("--profiles")) profiles = a.value();
+          else if (a.is("--duration")) duration = a.double_value();
+          else if (a.is("--idle-exit")) idle_exit = a.double_value();
+          else throw UsageError("unknown option " + a.flag());
+        }
+      });
+      rc >= 0)
+    return rc;
   if (out_path.empty()) { usage(); return 2; }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);

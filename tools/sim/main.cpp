@@ -137,26 +137,24 @@ int main(int argc, char** argv) {
   double speed = 1.0, max_rate = 20000.0;
   bool asap = false;
   int domain = 0, wait_readers = 1;
-  try {
-    for (Args a(argc, argv); a.next();) {
-      if (a.is("--scenario")) scenario_path = a.value();
-      else if (a.is("--speed")) speed = a.double_value();
-      else if (a.is("--asap")) asap = true;
-      else if (a.is("--max-rate")) max_rate = a.double_value();
-      else if (a.is("--domain")) domain = a.int_value();
-      else if (a.is("--profiles")) profiles = a.value();
-      else if (a.is("--wait-readers")) wait_readers = a.int_value();
-      else if (a.is("--out")) out_path = a.value();
-      else if (a.is("--asterix")) asterix_dest = a.value();
-      else if (a.is("--sac")) sac = a.int_value();
-      else if (a.is("--sic")) sic = a.int_value();
-      else throw UsageError("unknown option " + a.flag());
-    }
-  } catch (const UsageError& e) {
-    std::cerr << "radreg-sim: " << e.what() << "\n";
-    usage();
-    return 2;
-  }
+  if (const int rc = parse_arguments("radreg-sim", usage, [&] {
+        for (Args a(argc, argv); a.next();) {
+          if (a.is("--scenario")) scenario_path = a.value();
+          else if (a.is("--speed")) speed = a.double_value();
+          else if (a.is("--asap")) asap = true;
+          else if (a.is("--max-rate")) max_rate = a.double_value();
+          else if (a.is("--domain")) domain = a.int_value();
+          else if (a.is("--profiles")) profiles = a.value();
+          else if (a.is("--wait-readers")) wait_readers = a.int_value();
+          else if (a.is("--out")) out_path = a.value();
+          else if (a.is("--asterix")) asterix_dest = a.value();
+          else if (a.is("--sac")) sac = a.int_value();
+          else if (a.is("--sic")) sic = a.int_value();
+          else throw UsageError("unknown option " + a.flag());
+        }
+      });
+      rc >= 0)
+    return rc;
   if (scenario_path.empty() || speed <= 0 || max_rate <= 0 || sac < 0 || sac > 255 || sic < 0 || sic > 255 ||
       (!asterix_dest.empty() && !out_path.empty())) { usage(); return 2; }
   std::signal(SIGINT, on_signal);
