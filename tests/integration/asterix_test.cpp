@@ -441,6 +441,73 @@ TEST(AsterixReplay, UnknownSacSicIsCountedNotPublished) {
   if (!HasFailure()) fs::remove_all(run.dir);
 }
 
+TEST(AsterixReplay, SpainCat001IntoRadregdEveryRecordAccountedFor) {
+  if (ran_in_child_process()) return;
+  // A legacy primary+SSR radar's CAT001 plots (no track numbers, Mode C, no Mode S) and its
+  // CAT002 north markers, 9 minutes (the tests/data slice of the shared 48-minute recording),
+  // replayed through the bridge into radregd: radregd tracks the plots itself (track_numbers
+  // auto), and every record is accounted for on both sides of DDS.
+  TestRun run("asterix-cat001", 165);
+  const std::string gps = std::string(RADREG_TEST_DATA) + "/asterix/spain_sac20_cat001_cat002_9min.gps";
+  // the site is not in the recording: invented (inland Spain), as in tests/unit/bridge
+  const std::string site = R"("site": { "lat_deg": 40.0, "lon_deg": -4.0, "height_m": 700 })";
+  const std::string bridge_cfg = bridge_config(run, R"({ "sac": 20, "sic": 130, "id": 130, )" + site + " }");
+  // the scan period: 4.0 s, the mean interval of the file's north markers (tests/unit/bridge)
+  const std::string daemon_cfg = run.config(radar_json(130, 40.0, -4.0, 700.0, 4.0));
+  Process daemon({kBin + "/daemon/radregd", "--config", daemon_cfg}, run.log("radregd"));
+  ASSERT_TRUE(daemon.started());
+  Probe probe(run.domain, run.profiles);
+  ASSERT_TRUE(probe.wait_daemon(10s)) << "radregd not seen on DDS";
+  const fs::path stats = run.dir / "stats.json";
+  Process bridge({kBin + "/tools/radreg-asterix", "--config", bridge_cfg, "--replay", gps, "--date", kSpainDate,
+                  "--wait-readers", "1", "--stats-json", stats.string()},
+                 run.log("bridge"));
+  ASSERT_EQ(bridge.wait_exit(120s), 0) << read_text(run.log("bridge"));
+  const nlohmann::json st = read_stats(stats);
+  const std::uint64_t records = stat(st, "cat001.records");
+  EXPECT_EQ(records, 5255u);
+  std::uint64_t dropped = 0;
+  for (const auto& [k, v] : st.at("counters").items())
+    if (k.rfind("cat001.dropped.", 0) == 0) dropped += v.get<std::uint64_t>();
+  const std::uint64_t published = stat(st, "cat001.published");
+  EXPECT_EQ(published + dropped, records);
+  EXPECT_EQ(published, 5255u);  // every record of this radar is a plot (tests/unit/bridge)
+  EXPECT_EQ(stat(st, "cat002.north_marker.20/130"), 136u);
+  // radregd received every plot the bridge published (the bridge waited for acknowledgements),
+  // and each is accepted (published or held by its tentative track) or rejected under a reason
+  ASSERT_TRUE(Probe::eventually([&] { return probe.has_status() && probe.counter(Counter::kPlotReceived) == published; }, 20s))
+      << probe.counter(Counter::kPlotReceived) << " of " << published << " plots\n" << read_text(run.log("radregd"));
+  ASSERT_TRUE(Probe::eventually(
+      [&] {
+        return probe.counter(Counter::kPlotAccepted) == probe.counter(Counter::kPlotHeld) + probe.counter(Counter::kTrackPublished) &&
+               probe.tracks().size() == probe.counter(Counter::kTrackPublished);
+      },
+      20s));
+  const msg::DaemonStatus status = probe.status();
+  std::uint64_t rejected = 0;
+  for (const auto& c : status.counters())
+    if (c.name().to_string().rfind("plot.rejected.", 0) == 0) rejected += c.value();
+  EXPECT_EQ(probe.counter(Counter::kPlotAccepted) + rejected, published);
+  EXPECT_LT(rejected, published / 100) << "more than 1 % of a real radar's plots rejected";
+  // radreg's own tracks: confirmed, in radreg's number range, flagged as radreg's numbers
+  EXPECT_GT(probe.counter(Counter::kTrackConfirmed), 20u);
+  const std::vector<FilteredTrack> tracks = probe.tracks();
+  ASSERT_FALSE(tracks.empty());
+  std::set<TrackNumber> numbers;
+  for (const auto& t : tracks) {
+    EXPECT_EQ(t.sensor, 130u);
+    EXPECT_EQ(t.number_owner, NumberOwner::kRadreg);
+    numbers.insert(t.track_number);
+  }
+  // most plots belong to tracks: aircraft, not clutter (this radar's plots are SSR replies)
+  EXPECT_GT(tracks.size(), published / 2);
+  std::cout << "[ cat001   ] " << published << " plots, " << tracks.size() << " published states on " << numbers.size()
+            << " own tracks, " << probe.counter(Counter::kPlotHeld) << " held, " << rejected << " rejected\n";
+  daemon.signal(SIGTERM);
+  EXPECT_EQ(daemon.wait_exit(20s), 0);
+  if (!HasFailure()) fs::remove_all(run.dir);
+}
+
 TEST(AsterixEndToEnd, SimOverUdpThroughTheBridgeIntoRadregd) {
   if (ran_in_child_process()) return;
   TestRun run("asterix-e2e", 163);
