@@ -1,7 +1,7 @@
 add_subdirectory(dds)
 
 # The daemon's logic without DDS (config, validation, engines): unit-testable.
-add_library(radreg_engine STATIC config.cpp validate.cpp engine.cpp latency.cpp log.cpp state.cpp)
+add_library(radreg_engine STATIC config.cpp validate.cpp data_clock.cpp engine.cpp latency.cpp log.cpp state.cpp)
 target_include_directories(radreg_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(radreg_engine PUBLIC radreg_association radreg_registration radreg_errormodel radreg_tracking radreg_geo radreg_types radreg_io nlohmann_json::nlohmann_json
                       Threads::Threads PRIVATE radreg_warnings)

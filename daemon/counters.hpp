@@ -37,6 +37,7 @@ enum class Counter : std::uint16_t {
   kTrackManoeuvreGated,
   kTrackIdentityDoubts,
   kTrackCapped,
+  kTrackTimeResets,
   kTrackEnded,
   kTrackUnregisterErrors,
   kTrackWriteRefused,
@@ -104,6 +105,7 @@ constexpr CounterNameTable make_counter_names() {
   t.set(Counter::kTrackManoeuvreGated, "track.manoeuvre_gated");
   t.set(Counter::kTrackIdentityDoubts, "track.identity_doubts");
   t.set(Counter::kTrackCapped, "track.capped");
+  t.set(Counter::kTrackTimeResets, "track.time_resets");
   t.set(Counter::kTrackEnded, "track.ended");
   t.set(Counter::kTrackUnregisterErrors, "track.unregister_errors");
   t.set(Counter::kTrackWriteRefused, "track.write_refused");

@@ -26,7 +26,9 @@ double wall_now() {
 
 }  // namespace
 
-Service::Service(DaemonConfig cfg) : cfg_(std::move(cfg)) {
+Service::Service(DaemonConfig cfg)
+    : cfg_(std::move(cfg)),
+      data_clock_(DataClock::Config{4096}) {
   live_.store(std::make_shared<const LiveSettings>(cfg_.live));
   const RestartSettings& rs = cfg_.restart;
   for (const auto& rc : rs.radars) {
@@ -71,18 +73,15 @@ TimeWindow Service::time_window(const LiveSettings& l) const {
   if (l.input.time_reference == TimeReference::kWall) {
     w.reference = wall_now();
   } else {
-    const double d = data_clock_.load(std::memory_order_relaxed);
     // before the first sample every time is acceptable
-    w.reference = d;
-    if (d == 0.0) w.max_future_s = w.max_past_s = 1e300;
+    w.reference = data_clock_.now();
+    if (!data_clock_.ready()) w.max_future_s = w.max_past_s = 1e300;
   }
   return w;
 }
 
-void Service::note_time(double t) {
-  double cur = data_clock_.load(std::memory_order_relaxed);
-  while (t > cur && !data_clock_.compare_exchange_weak(cur, t, std::memory_order_relaxed)) {
-  }
+void Service::note_time(std::uint64_t source, double t) {
+  if (live_.load(std::memory_order_acquire)->input.time_reference == TimeReference::kData) data_clock_.note(source, t);
 }
 
 void Service::reject(Counter c, Reject r, const std::string& detail) {
@@ -94,6 +93,9 @@ void Service::on_plot(const msg::RadarPlot& m, double received_unix_s, std::chro
   counters_.add(Counter::kPlotReceived);
   const RadarPlot p = dds::from_msg(m);
   const auto live = live_.load(std::memory_order_acquire);
+  // every plot of a configured radar tells the data clock its time, accepted or not (the
+  // clock is a median over sources: a lying sample cannot move it)
+  if (radars_.count(p.sensor)) note_time(DataClock::radar_source(p.sensor), p.time);
   Reject r = check_plot(p, time_window(*live), live->input.max_range_m);
   if (r != Reject::kNone) return reject(plot_rejected(r), r, "plot of sensor " + std::to_string(p.sensor));
   const auto it = radars_.find(p.sensor);
@@ -110,7 +112,6 @@ void Service::on_plot(const msg::RadarPlot& m, double received_unix_s, std::chro
   if (outcome == PlotOutcome::kRefused)
     return reject(plot_rejected(r), r, "plot of sensor " + std::to_string(p.sensor) + " track " + std::to_string(p.track_number));
   counters_.add(Counter::kPlotAccepted);
-  note_time(p.time);
   if (outcome == PlotOutcome::kHeld) {
     counters_.add(Counter::kPlotHeld);
     return;
@@ -142,11 +143,11 @@ void Service::end_track(SensorId sensor, TrackNumber number) {
 void Service::on_adsb(const msg::AdsbReport& m) {
   counters_.add(Counter::kAdsbReceived);
   const AdsbReport a = dds::from_msg(m);
+  if (a.icao24 <= kMaxAddress) note_time(DataClock::adsb_source(a.icao24), a.time);
   const Reject r = check_adsb(a, time_window(*live_.load(std::memory_order_acquire)));
   if (r != Reject::kNone) return reject(adsb_rejected(r), r, "ADS-B report of " + std::to_string(a.icao24));
   for (auto& [id, radar] : radars_) radar->engine->on_adsb(a);
   counters_.add(Counter::kAdsbAccepted);
-  note_time(a.time);
 }
 
 namespace {
@@ -243,6 +244,7 @@ void Service::publish_status() {
     ts.manoeuvre_gated += t.manoeuvre_gated;
     ts.identity_doubts += t.identity_doubts;
     ts.track_capped += t.track_capped;
+    ts.time_resets += t.time_resets;
   }
   counters_.set(Counter::kTrackRenumbered, ts.renumbered);
   counters_.set(Counter::kTrackTentative, ts.tentative_started);
@@ -255,6 +257,7 @@ void Service::publish_status() {
   counters_.set(Counter::kTrackManoeuvreGated, ts.manoeuvre_gated);
   counters_.set(Counter::kTrackIdentityDoubts, ts.identity_doubts);
   counters_.set(Counter::kTrackCapped, ts.track_capped);
+  counters_.set(Counter::kTrackTimeResets, ts.time_resets);
   counters_.set(Counter::kAssociationInboxDropped, dropped);
   for (int k = 1; k < kAssociationEndReasons; ++k)
     counters_.set(association_ended(static_cast<AssociationEndReason>(k)), ended[static_cast<std::size_t>(k)]);

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "config.hpp"
+#include "data_clock.hpp"
 #include "counters.hpp"
 #include "dds/node.hpp"
 #include "engine.hpp"
@@ -46,7 +47,7 @@ class Service {
     std::mutex hot_mu;  ///< serialises on_plot per radar (DDS may call from several threads)
   };
   TimeWindow time_window(const LiveSettings& l) const;
-  void note_time(double t);
+  void note_time(std::uint64_t source, double t);
   void worker_loop();
   void publish_status();
   void end_track(SensorId sensor, TrackNumber number);
@@ -65,7 +66,7 @@ class Service {
   std::unique_ptr<dds::fdds::DataReaderListener> l_plot_, l_adsb_;
 
   Counters counters_;
-  std::atomic<double> data_clock_{0.0};
+  DataClock data_clock_;  // the data clock: the median over sources (data_clock.hpp)
   LatencyHistogram latency_;
   log::RateLimited bad_input_log_{5, std::chrono::seconds(60)};
 

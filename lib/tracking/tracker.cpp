@@ -294,8 +294,13 @@ TrackUpdate Tracker::on_numbered(const RadarPlot& plot, const Measurement& m) {
     return u;
   }
   Track& tr = slots_[it->second];
-  if (tr.filter.initialized() && m.time <= tr.filter.time()) return u;  // kOutOfOrder
-  if (timeout_.deletes(tr.last_update, m.time)) {
+  // a track more than two scans ahead of its own radar's next plot was set there by a plot with
+  // a future time stamp (forged or broken): start it again from this plot rather than refuse
+  // every honest plot until the wall clock catches up (a plot two scans late is not a radar's)
+  const bool from_the_future = tr.filter.initialized() && tr.filter.time() - m.time > 2.0 * cfg_.scan_period_s;
+  if (from_the_future) ++stats_.time_resets;
+  if (!from_the_future && tr.filter.initialized() && m.time <= tr.filter.time()) return u;  // kOutOfOrder
+  if (from_the_future || timeout_.deletes(tr.last_update, m.time)) {
     const TrackNumber number = tr.number;
     const NumberOwner owner = tr.owner;
     start(tr, m, plot);

@@ -169,6 +169,7 @@ struct TrackerStats {
   std::uint64_t manoeuvre_gated = 0;  ///< plots taken by a confirmed track's manoeuvre gate
   std::uint64_t identity_doubts = 0;  ///< plots in the gates of two or more confirmed own tracks
   std::uint64_t track_capped = 0;     ///< plots dropped (or own tracks left tentative) by max_tracks
+  std::uint64_t time_resets = 0;      ///< numbered tracks restarted: their time was > 2 scans ahead of their plot
 };
 
 class Tracker {

@@ -134,7 +134,8 @@ json tracker_json(const TrackerStats& s) {
           {"address_conflicts", s.address_conflicts},
           {"manoeuvre_gated", s.manoeuvre_gated},
           {"identity_doubts", s.identity_doubts},
-          {"track_capped", s.track_capped}};
+          {"track_capped", s.track_capped},
+          {"time_resets", s.time_resets}};
 }
 
 json noise_json(const MeasurementNoise& n) {

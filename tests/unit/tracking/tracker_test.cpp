@@ -399,3 +399,40 @@ TEST(Tracker, RadarNumbersStartTracksAtOnceAndRenumberingIsFollowed) {
 
 }  // namespace
 }  // namespace radreg
+
+namespace radreg {
+namespace {
+
+TEST(Tracker, APlotFromTheFutureDoesNotBlackOutItsTrack) {
+  // a forged plot 29 s ahead on track 17: the next honest plots restart the track instead of
+  // being refused as out of order for 29 s
+  TrackerConfig cfg;
+  cfg.scan_period_s = kScan;
+  cfg.filter.model = FilterModel::kCv;
+  Tracker tracker(cfg);
+  std::mt19937_64 rng(9);
+  const Vec3 p0(40e3, -60e3, 9000.0), v(180.0, 120.0, 0.0);
+  RadarPlot plot;
+  plot.has_track_number = true;
+  plot.track_number = 17;
+  for (int scan = 0; scan < 10; ++scan) {
+    const Time t = kScan * scan;
+    ASSERT_TRUE(tracker.on_plot(plot, Measurement{t, test::measure(p0 + t * v, kNoise, rng), kNoise}).publish());
+  }
+  const Time forged = kScan * 10 + 29.0;
+  EXPECT_TRUE(tracker.on_plot(plot, Measurement{forged, test::measure(p0 + forged * v, kNoise, rng), kNoise}).publish());
+  for (int scan = 10; scan < 14; ++scan) {
+    const Time t = kScan * scan;
+    const TrackUpdate u = tracker.on_plot(plot, Measurement{t, test::measure(p0 + t * v, kNoise, rng), kNoise});
+    EXPECT_TRUE(u.publish()) << scan;
+    ASSERT_TRUE(u.track);
+    EXPECT_EQ(u.track->number, 17u);
+  }
+  EXPECT_EQ(tracker.stats().time_resets, 1u);
+  // a plot late by less than two scans is still refused (the radar's own jitter is not reset)
+  const TrackUpdate late = tracker.on_plot(plot, Measurement{kScan * 13 - 1.0, Polar{72e3, 140.0, 7.0}, kNoise});
+  EXPECT_EQ(late.outcome, TrackOutcome::kOutOfOrder);
+}
+
+}  // namespace
+}  // namespace radreg
