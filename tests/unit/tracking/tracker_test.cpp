@@ -138,6 +138,14 @@ TrackerConfig own_config(MofNConfig confirm, int max_misses) {
   return c;
 }
 
+/// Radar-numbered tracks with the CV output filter.
+TrackerConfig numbered_config() {
+  TrackerConfig c;
+  c.scan_period_s = kScan;
+  c.filter.model = FilterModel::kCv;
+  return c;
+}
+
 RadarPlot untracked() { return RadarPlot{}; }
 
 /// 45 scans (180 s) of the targets above, Pd = 0.9, 30 clutter plots per scan uniform in range
@@ -355,10 +363,7 @@ TEST(Tracker, ATrackThatJumpsToAnotherAircraftIsInDoubt) {
 }
 
 TEST(Tracker, RadarNumbersStartTracksAtOnceAndRenumberingIsFollowed) {
-  TrackerConfig cfg;
-  cfg.scan_period_s = kScan;
-  cfg.filter.model = FilterModel::kCv;
-  Tracker tracker(cfg);
+  Tracker tracker(numbered_config());
   std::mt19937_64 rng(5);
   const Vec3 p0(40e3, -60e3, 9000.0), v(180.0, 120.0, 0.0);
   const Vec3 q0(-70e3, 20e3, 11000.0), w(-200.0, -40.0, 0.0);
@@ -397,19 +402,10 @@ TEST(Tracker, RadarNumbersStartTracksAtOnceAndRenumberingIsFollowed) {
   EXPECT_EQ(c.track->number, 99u);
 }
 
-}  // namespace
-}  // namespace radreg
-
-namespace radreg {
-namespace {
-
 TEST(Tracker, APlotFromTheFutureDoesNotBlackOutItsTrack) {
   // a forged plot 29 s ahead on track 17: the next honest plots restart the track instead of
   // being refused as out of order for 29 s
-  TrackerConfig cfg;
-  cfg.scan_period_s = kScan;
-  cfg.filter.model = FilterModel::kCv;
-  Tracker tracker(cfg);
+  Tracker tracker(numbered_config());
   std::mt19937_64 rng(9);
   const Vec3 p0(40e3, -60e3, 9000.0), v(180.0, 120.0, 0.0);
   RadarPlot plot;
