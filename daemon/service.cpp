@@ -1,5 +1,6 @@
 #include "service.hpp"
 
+
 #include <pthread.h>
 #include <sched.h>
 #include <sys/resource.h>
@@ -11,6 +12,7 @@
 #include <csignal>
 #include <cmath>
 #include <ctime>
+#include <utility>
 
 #include "io/json_reader.hpp"
 #include "dds/adapter.hpp"
@@ -210,6 +212,24 @@ void Service::worker_loop() {
   }
 }
 
+namespace {
+/// The status counters that are a tracker's counts (TrackerStats), one row each.
+constexpr std::pair<Counter, std::uint64_t TrackerStats::*> kTrackerCounters[] = {
+    {Counter::kTrackRenumbered, &TrackerStats::renumbered},
+    {Counter::kTrackTentative, &TrackerStats::tentative_started},
+    {Counter::kTrackConfirmed, &TrackerStats::confirmed},
+    {Counter::kTrackDeleted, &TrackerStats::own_deleted},
+    {Counter::kTrackTentativeFailed, &TrackerStats::tentative_failed},
+    {Counter::kTrackDuplicate, &TrackerStats::duplicates},
+    {Counter::kTrackTentativeCapped, &TrackerStats::capped},
+    {Counter::kTrackAddressConflict, &TrackerStats::address_conflicts},
+    {Counter::kTrackManoeuvreGated, &TrackerStats::manoeuvre_gated},
+    {Counter::kTrackIdentityDoubts, &TrackerStats::identity_doubts},
+    {Counter::kTrackCapped, &TrackerStats::track_capped},
+    {Counter::kTrackTimeResets, &TrackerStats::time_resets},
+};
+}  // namespace
+
 void Service::publish_status() {
   msg::DaemonStatus s;
   s.instance(cfg_.restart.instance);
@@ -230,34 +250,13 @@ void Service::publish_status() {
   counters_.set(Counter::kAssociationStarted, started);
   counters_.set(Counter::kAssociationAddressDisagreements, disagree);
   counters_.set(Counter::kAssociationAddressOutOfGate, out_of_gate);
-  TrackerStats ts;
+  // the trackers' counts, summed over the radars
+  std::array<std::uint64_t, std::size(kTrackerCounters)> tracker{};
   for (auto& [id, radar] : radars_) {
     const TrackerStats t = radar->engine->tracker_stats();
-    ts.renumbered += t.renumbered;
-    ts.tentative_started += t.tentative_started;
-    ts.confirmed += t.confirmed;
-    ts.own_deleted += t.own_deleted;
-    ts.tentative_failed += t.tentative_failed;
-    ts.duplicates += t.duplicates;
-    ts.capped += t.capped;
-    ts.address_conflicts += t.address_conflicts;
-    ts.manoeuvre_gated += t.manoeuvre_gated;
-    ts.identity_doubts += t.identity_doubts;
-    ts.track_capped += t.track_capped;
-    ts.time_resets += t.time_resets;
+    for (std::size_t k = 0; k < std::size(kTrackerCounters); ++k) tracker[k] += t.*kTrackerCounters[k].second;
   }
-  counters_.set(Counter::kTrackRenumbered, ts.renumbered);
-  counters_.set(Counter::kTrackTentative, ts.tentative_started);
-  counters_.set(Counter::kTrackConfirmed, ts.confirmed);
-  counters_.set(Counter::kTrackDeleted, ts.own_deleted);
-  counters_.set(Counter::kTrackTentativeFailed, ts.tentative_failed);
-  counters_.set(Counter::kTrackDuplicate, ts.duplicates);
-  counters_.set(Counter::kTrackTentativeCapped, ts.capped);
-  counters_.set(Counter::kTrackAddressConflict, ts.address_conflicts);
-  counters_.set(Counter::kTrackManoeuvreGated, ts.manoeuvre_gated);
-  counters_.set(Counter::kTrackIdentityDoubts, ts.identity_doubts);
-  counters_.set(Counter::kTrackCapped, ts.track_capped);
-  counters_.set(Counter::kTrackTimeResets, ts.time_resets);
+  for (std::size_t k = 0; k < std::size(kTrackerCounters); ++k) counters_.set(kTrackerCounters[k].first, tracker[k]);
   counters_.set(Counter::kAssociationInboxDropped, dropped);
   for (int k = 1; k < kAssociationEndReasons; ++k)
     counters_.set(association_ended(static_cast<AssociationEndReason>(k)), ended[static_cast<std::size_t>(k)]);
