@@ -6,7 +6,7 @@ target_include_directories(radreg_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(radreg_engine PUBLIC radreg_association radreg_registration radreg_errormodel radreg_tracking radreg_geo radreg_types radreg_io nlohmann_json::nlohmann_json
                       Threads::Threads PRIVATE radreg_warnings)
 
-add_executable(radregd main.cpp service.cpp)
+add_executable(radregd main.cpp service.cpp preflight.cpp)
 target_link_libraries(radregd PRIVATE radreg_engine radreg_dds PkgConfig::SYSTEMD radreg_warnings)
 install(TARGETS radregd RUNTIME DESTINATION ${CMAKE_INSTALL_SBINDIR})
 

@@ -222,6 +222,14 @@ DaemonConfig load_config(const std::string& path) {
   };
   resolve(rs.dds.profiles_file);
   resolve(rs.state_dir);
+  // settings that are valid one by one but not together
+  if (rs.bias.min_pairs > rs.bias.max_window_plots)
+    throw ConfigError(path + ": key 'bias.min_pairs': " + std::to_string(rs.bias.min_pairs) +
+                      " exceeds bias.max_window_plots (" + std::to_string(rs.bias.max_window_plots) +
+                      "): no estimate could ever be made");
+  if (rs.dds.profiles_file.empty())
+    c.warnings.push_back(path + ": no dds.profiles_file: Fast DDS's built-in transports are used (UDP on every "
+                                "interface and shared memory); name a profiles file to choose them");
   return c;
 }
 

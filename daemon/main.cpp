@@ -1,4 +1,6 @@
 // radregd: registers radars against ADS-B and publishes corrected, filtered tracks over DDS.
+#include <systemd/sd-daemon.h>
+
 #include <csignal>
 #include <cstring>
 #include <iostream>
@@ -7,6 +9,7 @@
 #include "config.hpp"
 #include "dds/node.hpp"
 #include "log.hpp"
+#include "preflight.hpp"
 #include "service.hpp"
 
 namespace {
@@ -38,6 +41,12 @@ int main(int argc, char** argv) {
   try {
     radreg::DaemonConfig cfg = radreg::load_config(config_path);
     for (const auto& w : cfg.warnings) radreg::log::warn(w);
+    // what the configuration points at: profiles, state directory, the watchdog (under systemd)
+    std::uint64_t watchdog_usec = 0;
+    if (sd_watchdog_enabled(0, &watchdog_usec) <= 0) watchdog_usec = 0;
+    const std::vector<std::string> problems = radreg::preflight(cfg, watchdog_usec);
+    for (const auto& p : problems) radreg::log::err(std::string("configuration error: ") + p);
+    if (!problems.empty()) return 1;
     if (check_only) {
       std::cout << config_path << ": configuration is valid (" << cfg.restart.radars.size() << " radar(s))\n";
       return 0;

@@ -37,6 +37,20 @@ std::string default_participant_profile(const std::string& profiles_file) {
   return {};
 }
 
+std::string check_profiles(const std::string& profiles_file, const std::string& participant_profile) {
+  if (!std::ifstream(profiles_file)) return "cannot read '" + profiles_file + "'";
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  if (factory->load_XML_profiles_file(profiles_file) != ReturnCode_t::RETCODE_OK)
+    return "'" + profiles_file + "' is not a Fast DDS profiles file Fast DDS can load";
+  std::string profile = participant_profile;
+  if (profile.empty()) profile = default_participant_profile(profiles_file);
+  if (profile.empty()) return "'" + profiles_file + "' has no participant profile with is_default_profile=\"true\": name one (participant_profile)";
+  fdds::DomainParticipantQos q;
+  if (factory->get_participant_qos_from_profile(profile, q) != ReturnCode_t::RETCODE_OK)
+    return "no participant profile '" + profile + "' in '" + profiles_file + "'";
+  return {};
+}
+
 Node::Node(const NodeOptions& opt) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   if (!opt.profiles_file.empty()) {

@@ -51,6 +51,9 @@ enum class Stream {
 /// The profile_name of the participant profile marked is_default_profile="true" in a Fast DDS
 /// XML file; empty if none. Throws DdsError when the file cannot be read.
 std::string default_participant_profile(const std::string& profiles_file);
+/// Whether Fast DDS can load `profiles_file` and finds the participant profile (the named one, or
+/// the file's default): "" when it can, else what is wrong.
+std::string check_profiles(const std::string& profiles_file, const std::string& participant_profile);
 
 class Node {
  public:

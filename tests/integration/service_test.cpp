@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 
 #include <nlohmann/json.hpp>
@@ -236,5 +237,77 @@ TEST(Service, ARadarWithoutAdsbKeepsItsBiasAndSaysSo) {
   EXPECT_TRUE(used);
   daemon.signal(SIGTERM);
   EXPECT_EQ(daemon.wait_exit(20s), 0);
+  if (!HasFailure()) fs::remove_all(run.dir);
+}
+
+namespace {
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+}  // namespace
+
+TEST(Radregd, CheckConfigNamesWhatTheConfigurationPointsAtWrongly) {
+  TestRun run("check-config", 171);
+  const std::string radar = radar_json(1, 47.0, 8.0, 500.0, 4.0);
+  struct Case {
+    std::string name, extra, expect;
+    std::string profiles;  // empty: the test's loopback profiles
+  };
+  const fs::path no_dir = run.dir / "no-such-dir";
+  const std::vector<Case> cases = {
+      {"ok", "", "", ""},
+      {"profiles missing", "", "dds.profiles_file", (run.dir / "missing.xml").string()},
+      {"state_dir missing", ", \"state_dir\": \"" + no_dir.string() + "\"", "state_dir", ""},
+      {"min_pairs > window", ", \"bias\": { \"min_pairs\": 5000, \"max_window_plots\": 1000 }", "bias.min_pairs", ""},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    std::string cfg = run.config(radar, c.extra);
+    if (!c.profiles.empty()) {
+      std::string text = slurp(cfg);
+      text.replace(text.find(run.profiles), run.profiles.size(), c.profiles);
+      std::ofstream(cfg) << text;
+    }
+    if (c.name == "min_pairs > window") {  // the harness's own "bias" block is replaced
+      std::string text = slurp(cfg);
+      const std::string own = "\"bias\": { \"recompute_interval_s\": 0.5, \"min_new_pairs\": 200 }, ";
+      text.erase(text.find(own), own.size());
+      std::ofstream(cfg) << text;
+    }
+    const std::string log = run.log("check-" + std::to_string(&c - cases.data()));
+    Process p({kBin + "/daemon/radregd", "--config", cfg, "--check-config"}, log);
+    const int rc = p.wait_exit(30s);
+    if (c.expect.empty()) {
+      EXPECT_EQ(rc, 0) << slurp(log);
+    } else {
+      EXPECT_EQ(rc, 1) << slurp(log);
+      EXPECT_NE(slurp(log).find("'" + c.expect + "'"), std::string::npos) << slurp(log);
+    }
+  }
+  // a participant profile the file does not have
+  {
+    std::string cfg = run.config(radar);
+    std::string text = slurp(cfg);
+    text.replace(text.find("\"profiles_file\""), 0, "\"participant_profile\": \"nobody\", ");
+    std::ofstream(cfg) << text;
+    Process p({kBin + "/daemon/radregd", "--config", cfg, "--check-config"}, run.log("check-profile"));
+    EXPECT_EQ(p.wait_exit(30s), 1);
+    EXPECT_NE(slurp(run.log("check-profile")).find("no participant profile 'nobody'"), std::string::npos)
+        << slurp(run.log("check-profile"));
+  }
+  // under a systemd watchdog of 1 s a status period of 0.6 s would miss it (the test config has 0.2 s)
+  {
+    std::string cfg = run.config(radar);
+    std::string text = slurp(cfg);
+    text.replace(text.find("\"status_period_s\": 0.2"), std::string("\"status_period_s\": 0.2").size(), "\"status_period_s\": 0.6");
+    std::ofstream(cfg) << text;
+    setenv("WATCHDOG_USEC", "1000000", 1);  // inherited by the child (no WATCHDOG_PID: any process)
+    Process p({kBin + "/daemon/radregd", "--config", cfg, "--check-config"}, run.log("check-watchdog"));
+    const int rc = p.wait_exit(30s);
+    unsetenv("WATCHDOG_USEC");
+    EXPECT_EQ(rc, 1);
+    EXPECT_NE(slurp(run.log("check-watchdog")).find("'status_period_s'"), std::string::npos) << slurp(run.log("check-watchdog"));
+  }
   if (!HasFailure()) fs::remove_all(run.dir);
 }

@@ -30,7 +30,12 @@ for f in usr/sbin/radregd usr/bin/radreg-sim usr/bin/radreg-eval usr/bin/radreg-
          usr/share/doc/radreg/README.md; do
   [ -e "$work/stage/$f" ] || [ -e "$work/stage/usr/$f" ] || fail "cmake --install did not place $f"
 done
-"$work/stage/usr/sbin/radregd" --config "$work/stage/etc/radreg/radregd.json" --check-config ||
+# --check-config also checks what the config points at (profiles, state_dir): point those at the
+# staged files, as they would be on the installed host
+mkdir -p "$work/state"
+sed -e "s|/etc/radreg/|$work/stage/etc/radreg/|g" -e "s|/var/lib/radreg|$work/state|g" \
+  "$work/stage/etc/radreg/radregd.json" >"$work/stage/etc/radreg/radregd-check.json"
+"$work/stage/usr/sbin/radregd" --config "$work/stage/etc/radreg/radregd-check.json" --check-config ||
   fail "the installed default config does not validate"
 
 # 3. the .deb: build, install into a private dpkg root, remove, purge
