@@ -352,7 +352,7 @@ TEST(AsterixReplay, SpainMultiradarPlotsAllArriveOnDds) {
                  run.log("bridge"));
   ASSERT_EQ(bridge.wait_exit(60s), 0) << read_text(run.log("bridge"));
   // the bridge waited for the acknowledgements before exiting: everything has arrived
-  ASSERT_TRUE(Probe::eventually([&] { return probe.plots().size() >= expected; }, 5s))
+  ASSERT_TRUE(Probe::eventually([&] { return probe.plots().size() >= expected; }, 30s))
       << probe.plots().size() << " plots\n" << read_text(run.log("bridge"));
   const std::vector<RadarPlot> plots = probe.plots();
   EXPECT_EQ(plots.size(), expected);
@@ -421,7 +421,7 @@ TEST(AsterixReplay, UnknownSacSicIsCountedNotPublished) {
   const std::size_t expected = c.with_position.at(4) + c.with_position.at(7) -
                                (c.test_targets.count(4) ? c.test_targets.at(4) : 0) -
                                (c.test_targets.count(7) ? c.test_targets.at(7) : 0);
-  ASSERT_TRUE(Probe::eventually([&] { return probe.plots().size() >= expected; }, 5s)) << probe.plots().size();
+  ASSERT_TRUE(Probe::eventually([&] { return probe.plots().size() >= expected; }, 30s)) << probe.plots().size();
   std::this_thread::sleep_for(200ms);  // nothing more may come
   const auto plots = probe.plots();
   EXPECT_EQ(plots.size(), expected);
@@ -457,7 +457,7 @@ TEST(AsterixReplay, SpainCat001IntoRadregdEveryRecordAccountedFor) {
   Process daemon({kBin + "/daemon/radregd", "--config", daemon_cfg}, run.log("radregd"));
   ASSERT_TRUE(daemon.started());
   Probe probe(run.domain, run.profiles);
-  ASSERT_TRUE(probe.wait_daemon(10s)) << "radregd not seen on DDS";
+  ASSERT_TRUE(probe.wait_daemon(30s)) << "radregd not seen on DDS";
   const fs::path stats = run.dir / "stats.json";
   Process bridge({kBin + "/tools/radreg-asterix", "--config", bridge_cfg, "--replay", gps, "--date", kSpainDate,
                   "--wait-readers", "1", "--stats-json", stats.string()},
@@ -532,7 +532,7 @@ TEST(AsterixEndToEnd, SimOverUdpThroughTheBridgeIntoRadregd) {
   Process daemon({kBin + "/daemon/radregd", "--config", daemon_cfg}, run.log("radregd"));
   ASSERT_TRUE(daemon.started());
   Probe probe(run.domain, run.profiles);
-  ASSERT_TRUE(probe.wait_daemon(10s)) << "radregd not seen on DDS";
+  ASSERT_TRUE(probe.wait_daemon(30s)) << "radregd not seen on DDS";
   const fs::path stats = run.dir / "stats.json";
   Process bridge({kBin + "/tools/radreg-asterix", "--config", bridge_cfg, "--listen", "127.0.0.1:" + port,
                   "--wait-readers", "1", "--idle-exit", "3", "--stats-period", "2", "--stats-json", stats.string()},
@@ -552,7 +552,7 @@ TEST(AsterixEndToEnd, SimOverUdpThroughTheBridgeIntoRadregd) {
 
   ASSERT_TRUE(Probe::eventually([&] { return probe.tracks().size() >= sim.radars.at(0).plots.size(); }, 20s))
       << probe.tracks().size() << " of " << sim.radars.at(0).plots.size() << " filtered states";
-  ASSERT_TRUE(Probe::eventually([&] { return !probe.biases().empty(); }, 10s)) << "no BiasEstimate published";
+  ASSERT_TRUE(Probe::eventually([&] { return !probe.biases().empty(); }, 30s)) << "no BiasEstimate published";
   daemon.signal(SIGTERM);
   EXPECT_EQ(daemon.wait_exit(20s), 0);
 

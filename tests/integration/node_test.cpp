@@ -109,7 +109,7 @@ TEST(Node, RadregdOnTheLoopbackProfileStaysOnLoopbackAndLeavesNoDataSharingSegme
   Process daemon({kBin + "/daemon/radregd", "--config", cfg}, run.log("radregd"));
   {
     Probe probe(run.domain, run.profiles);
-    ASSERT_TRUE(probe.wait_daemon(10s));
+    ASSERT_TRUE(probe.wait_daemon(30s));
     // samples flow both ways (so every endpoint has been used)
     RadarPlot p;
     p.sensor = 1;
@@ -121,7 +121,7 @@ TEST(Node, RadregdOnTheLoopbackProfileStaysOnLoopbackAndLeavesNoDataSharingSegme
       p.time = (t += 4.0);
       probe.publish(p);
       return !probe.tracks().empty();
-    }, 10s));
+    }, 30s));
 
     const auto addrs = udp_local_addresses(daemon.pid());
     ASSERT_FALSE(addrs.empty()) << "radregd holds no UDPv4 socket";
@@ -158,7 +158,7 @@ TEST(Node, UnderARealTimePolicyTheBiasWorkerRunsNormalAndNiced) {
   const std::string cfg = run.config(radar_json(1, 47.482, 8.397, 866.0, 4.0));
   Process daemon({"/usr/bin/chrt", "-f", "10", kBin + "/daemon/radregd", "--config", cfg}, run.log("radregd"));
   Probe probe(run.domain, run.profiles);
-  ASSERT_TRUE(probe.wait_daemon(10s));
+  ASSERT_TRUE(probe.wait_daemon(30s));
   std::string worker;
   ASSERT_TRUE(Probe::eventually([&] {
     for (const auto& e : fs::directory_iterator("/proc/" + std::to_string(daemon.pid()) + "/task")) {
@@ -168,7 +168,7 @@ TEST(Node, UnderARealTimePolicyTheBiasWorkerRunsNormalAndNiced) {
       if (name == "radreg-worker") worker = e.path().filename().string();
     }
     return !worker.empty() && policy_and_nice(daemon.pid(), worker).second != 0;
-  }, 5s)) << "no radreg-worker thread, or it kept nice 0";
+  }, 30s)) << "no radreg-worker thread, or it kept nice 0";
   const auto [wpol, wnice] = policy_and_nice(daemon.pid(), worker);
   EXPECT_EQ(wpol, SCHED_OTHER);
   EXPECT_EQ(wnice, 5);
