@@ -323,3 +323,40 @@ TEST(Radregd, CheckConfigNamesWhatTheConfigurationPointsAtWrongly) {
   }
   if (!HasFailure()) fs::remove_all(run.dir);
 }
+
+TEST(Service, EndedTracksAreUnregisteredSoNewNumbersKeepAppearing) {
+  // 25 000 distinct radar track numbers, one plot each, 0.1 s of data time apart: each track ends
+  // (timeout 60 s) long before the last number comes; the FilteredTrack writer's instance limit
+  // (20 000) must never bite, because ended tracks are unregistered
+  TestRun run("unregister", 172);
+  const std::string cfg = run.config(radar_json(1, 47.482, 8.397, 866.0, 4.0));
+  Process daemon({kBin + "/daemon/radregd", "--config", cfg}, run.log("radregd"));
+  Probe probe(run.domain, run.profiles);
+  ASSERT_TRUE(probe.wait_daemon(30s));
+  const double t0 = 1.5e9;
+  // handshake: until one plot comes back (a volatile reader drops what came before its match)
+  std::uint32_t n = 0;
+  ASSERT_TRUE(Probe::eventually([&] {
+    probe.publish(plot(1, 1 + n, t0 + 0.1 * n, 50000, 10, 1));
+    ++n;
+    return !probe.tracks().empty();
+  }, 30s));
+  const std::uint32_t total = 25000;
+  while (n < total) {
+    const std::uint32_t batch_end = std::min(total, n + 1000);
+    for (; n < batch_end; ++n) probe.publish(plot(1, 1 + n, t0 + 0.1 * n, 50000 + (n % 1000) * 100.0, (n % 3600) * 0.1, 1));
+    // the daemon keeps up before the next batch (no keep-last overwrite in the reader)
+    ASSERT_TRUE(Probe::eventually([&] { return probe.counter(Counter::kPlotReceived) + 50 >= n; }, 30s)) << n;
+  }
+  ASSERT_TRUE(Probe::eventually([&] {
+    const auto tracks = probe.tracks();
+    return !tracks.empty() && tracks.back().track_number == total;
+  }, 30s)) << "the last track number never appeared";
+  EXPECT_EQ(probe.counter(Counter::kTrackWriteRefused), 0u);
+  EXPECT_EQ(probe.counter(Counter::kTrackUnregisterErrors), 0u);
+  // about every track but the last minute's (600 numbers) ended
+  EXPECT_GT(probe.counter(Counter::kTrackEnded), total - 1000);
+  daemon.signal(SIGTERM);
+  EXPECT_EQ(daemon.wait_exit(20s), 0);
+  if (!HasFailure()) fs::remove_all(run.dir);
+}
