@@ -13,7 +13,7 @@ if(NOT RADREG_LIB_ONLY)
   radreg_tool(radreg-sim sim radreg_tools_common radreg_dds radreg_asterix radreg_geo)
   radreg_tool(radreg-record record radreg_tools_common radreg_dds)
   radreg_tool(radreg-eval eval radreg_tools_common radreg_engine radreg_eval)
-  target_sources(radreg-eval PRIVATE eval/offline.cpp eval/report.cpp)
+  target_sources(radreg-eval PRIVATE eval/offline.cpp eval/reference.cpp eval/report.cpp)
   radreg_tool(radreg-mon mon radreg_dds radreg_tools_common nlohmann_json::nlohmann_json)
   radreg_tool(radreg-bench bench radreg_dds radreg_tools_common radreg_sim radreg_geo nlohmann_json::nlohmann_json Threads::Threads)
   target_sources(radreg-bench PRIVATE bench/options.cpp bench/stats.cpp bench/child.cpp bench/traffic.cpp bench/matcher.cpp

@@ -152,8 +152,10 @@ ImmFilter::ImmFilter(const ImmConfig& cfg) : ImmCore(cfg.init_speed_sigma_mps, c
   }
 }
 
-void ImmCore::start(Time t, const Polar& z, const MeasurementNoise& noise) {
-  cv_initial(convert_measurement(z, noise), init_speed_sigma_, init_vspeed_sigma_, x_, P_);
+void ImmCore::start(Time t, const Polar& z, const MeasurementNoise& noise) { start(t, convert_measurement(z, noise)); }
+
+void ImmCore::start(Time t, const ConvertedMeasurement& m) {
+  cv_initial(m, init_speed_sigma_, init_vspeed_sigma_, x_, P_);
   bank_.init_all(x_, P_);
   t_ = t;
   initialized_ = true;
@@ -178,7 +180,15 @@ double ImmCore::correct(const Polar& z, const MeasurementNoise& noise) {
     reject_next_ = false;
     return kRejected;
   }
-  const double nis = bank_.update(convert_measurement(z, noise));
+  return correct(convert_measurement(z, noise));
+}
+
+double ImmCore::correct(const ConvertedMeasurement& m) {
+  if (!initialized_ || reject_next_) {
+    reject_next_ = false;
+    return kRejected;
+  }
+  const double nis = bank_.update(m);
   bank_.combine(x_, P_);
   return nis;
 }
@@ -192,6 +202,17 @@ double ImmFilter::update(Time t, const Polar& z, const MeasurementNoise& noise) 
   if (!initialized() || t < time()) return kRejected;
   predict(t);
   return update(z, noise);
+}
+
+void ImmFilter::init(Time t, const ConvertedMeasurement& m) {
+  start(t, m);
+  for (int i = 0; i < bank_.size(); ++i) bank_.mode(i).probability = prior_(i);
+}
+
+double ImmFilter::update(Time t, const ConvertedMeasurement& m) {
+  if (!initialized() || t < time()) return kRejected;
+  predict(t);
+  return correct(m);
 }
 
 ModeVector ImmFilter::mode_probabilities() const {

@@ -108,10 +108,13 @@ class ImmCore {
       : init_speed_sigma_(init_speed_sigma_mps), init_vspeed_sigma_(init_vertical_speed_sigma_mps) {}
   /// Every model starts as CvFilter::init does: position z, velocity 0 with the init sigmas.
   void start(Time t, const Polar& z, const MeasurementNoise& noise);
+  /// The same from an already converted measurement (any ENU covariance).
+  void start(Time t, const ConvertedMeasurement& m);
   /// Mixing and prediction to t with transition matrix pi.
   void advance(Time t, const ModeMatrix& pi);
   /// The update; returns the NIS, or kRejected (state untouched).
   double correct(const Polar& z, const MeasurementNoise& noise);
+  double correct(const ConvertedMeasurement& m);
 
   ImmBank bank_;
 
@@ -137,6 +140,10 @@ class ImmFilter : public ImmCore {
   double update(Time t, const Polar& z, const MeasurementNoise& noise);
   void init(const Measurement& m) { init(m.time, m.polar, m.noise); }
   double update(const Measurement& m) { return update(m.time, m.polar, m.noise); }
+  /// The same with a measurement already in ENU with its full covariance (a radar whose noise is
+  /// Cartesian, or correlated: radreg-eval's reference, which is given the scenario's exact noise).
+  void init(Time t, const ConvertedMeasurement& m);
+  double update(Time t, const ConvertedMeasurement& m);
 
   ModeVector mode_probabilities() const;
   /// Σ μ_j ω_j over the set, degrees per second.

@@ -22,7 +22,7 @@ namespace {
 void usage() {
   std::cerr << "usage: radreg-eval --scenario FILE [--tracks RECORDING] [--config DAEMON.json] [--json]\n"
                "                   [--methods LIST] [--plots DIR] [--verbose]\n"
-               "  methods: raw,radreg,paper,ml,kalman-h,alpha-beta,oracle (default: all)\n";
+               "  methods: raw,radreg,paper,ml,kalman-h,alpha-beta,oracle,reference,smoother (default: all)\n";
 }
 
 }  // namespace
@@ -83,10 +83,22 @@ int main(int argc, char** argv) {
           res.run.states = attribute_by_distance(sim, r, rec.tracks, gate);
           for (const auto& b : rec.biases)
             if (b.sensor == sim.radars[r].radar.id) res.run.biases.push_back(b);
-        } else if (m.name != "raw") {
+        } else if (m.name != "raw" && m.yardstick == Method::Yardstick::kNone) {
           res.run = run_offline(sim, r, cfg, m, verbose);
         }
         per_radar[r].push_back(std::move(res));
+      }
+      // the yardsticks are tuned on the steady window, which starts after radreg's first bias
+      const double settle = 3.0 * sim.radars[r].radar.scan_period_s;
+      Time t_steady = 0.0;
+      for (const auto& res : per_radar[r])
+        if (res.method.name == "radreg" && !res.run.biases.empty()) t_steady = res.run.biases.front().computed + settle;
+      for (auto& res : per_radar[r]) {
+        if (res.method.yardstick == Method::Yardstick::kNone) continue;
+        TunedRun tr = res.method.yardstick == Method::Yardstick::kReference ? run_reference(sim, r, settle, t_steady)
+                                                                          : run_smoother(sim, r, settle, t_steady);
+        res.run.states = std::move(tr.states);
+        res.run.tuning = std::move(tr.tuning);
       }
       ReportOptions opt;
       if (!plots_dir.empty()) opt.plots_dir = sim.radars.size() > 1 ? plots_dir + "/radar-" + std::to_string(sim.radars[r].radar.id) : plots_dir;

@@ -17,6 +17,10 @@ const std::vector<Method>& all_methods() {
       {"alpha-beta", "alpha-beta filter, no registration", BiasMethod::kNone, FilterModel::kAlphaBeta},
       {"oracle", "the same EMA-IMM fed the true bias (noise still from the data)", BiasMethod::kFixed, FilterModel::kEmaImm,
        true},
+      {"reference", "textbook IMM (CV low q + CV high q), true bias, exact noise, truth association, q grid-tuned on the truth",
+       BiasMethod::kNone, FilterModel::kImm, false, Method::Yardstick::kReference},
+      {"smoother", "fixed-interval RTS smoother of a CV filter on the reference's tracks, q grid-tuned (offline lower bound)",
+       BiasMethod::kNone, FilterModel::kCv, false, Method::Yardstick::kSmoother},
   };
   return m;
 }

@@ -10,6 +10,7 @@
 
 #include "config.hpp"
 #include "engine.hpp"
+#include "reference.hpp"
 #include "eval/score.hpp"
 #include "sim/scenario.hpp"
 #include "sim/simulator.hpp"
@@ -22,10 +23,13 @@ struct Method {
   std::string description;
   BiasMethod bias = BiasMethod::kAuto;
   FilterModel filter = FilterModel::kEmaImm;
-  bool oracle = false;  ///< fed the true bias (the only method that sees it)
+  bool oracle = false;  ///< fed the true bias (the engine method that sees it)
+  /// Not the engine: the yardsticks of reference.hpp (true bias, exact noise, truth association,
+  /// process noise tuned on the truth).
+  enum class Yardstick { kNone, kReference, kSmoother } yardstick = Yardstick::kNone;
 };
 
-/// raw, radreg, paper, ml, kalman-h, alpha-beta, oracle.
+/// raw, radreg, paper, ml, kalman-h, alpha-beta, oracle, reference, smoother.
 const std::vector<Method>& all_methods();
 /// The methods of a comma-separated list (empty: all); throws std::runtime_error on an unknown name.
 std::vector<Method> methods_from(const std::string& list);
@@ -44,6 +48,7 @@ struct OfflineRun {
   std::uint64_t address_disagreements = 0, address_out_of_gate = 0;  ///< the associator's (Mode S)
   NoiseChoice noise;                   ///< the noise chosen by the last worker run
   double noise_learnt_after_s = -1.0;  ///< first worker run whose noise was learnt on every axis (-1: never)
+  Tuning tuning;                       ///< reference / smoother: what the grid chose
   double bias_seconds = 0.0;           ///< CPU time of the estimation
   std::size_t bias_runs = 0;
   std::size_t max_tracks_in_window = 0;

@@ -153,6 +153,33 @@ json noise_json(const OfflineRun& run) {
           {"learnt_after_s", run.noise_learnt_after_s}};
 }
 
+json tuning_json(const Tuning& t) {
+  json j;
+  j["available"] = t.available;
+  if (!t.available) {
+    j["why_not"] = t.why_not;
+    return j;
+  }
+  j["model"] = t.model;
+  j["tracks"] = t.tracks;
+  json chosen;
+  for (std::size_t i = 0; i < t.q_names.size(); ++i) chosen[t.q_names[i]] = t.chosen[i];
+  j["chosen"] = chosen;
+  j["chosen_at_grid_edge"] = t.chosen_at_grid_edge;
+  j["score"] = "sum over range, azimuth, elevation of steady MAE / raw steady MAE (lowest chosen)";
+  json grid = json::array();
+  for (const auto& g : t.grid) {
+    json p;
+    for (std::size_t i = 0; i < t.q_names.size(); ++i) p[t.q_names[i]] = g.q[i];
+    p["steady"] = mae_json(g.steady);
+    p["score"] = g.score;
+    grid.push_back(p);
+  }
+  j["grid"] = grid;
+  if (t.filter_steady.n > 0) j["filter_steady"] = mae_json(t.filter_steady);
+  return j;
+}
+
 std::string fixed(double v, int prec) {
   std::ostringstream os;
   os << std::fixed << std::setprecision(prec) << v;
@@ -181,8 +208,10 @@ json radar_report(const Scenario& sc, const SimOutput& sim, std::size_t radar, c
   // same states for every method; the whole-run figures include the start-up without a bias.
   const MethodResult* main_result = nullptr;
   const MethodResult* oracle = nullptr;
+  const MethodResult* reference = nullptr;
   for (const auto& r : results) {
     if (r.method.oracle) oracle = &r;
+    if (r.method.yardstick == Method::Yardstick::kReference && r.run.tuning.available) reference = &r;
     if (r.method.name == "radreg" || r.from_recording) main_result = &r;
   }
   const bool have_steady = main_result && !main_result->run.biases.empty();
@@ -217,7 +246,17 @@ json radar_report(const Scenario& sc, const SimOutput& sim, std::size_t radar, c
     m["cooperative"] = mae_json(a.cooperative);
     m["non_cooperative"] = mae_json(a.non_cooperative);
     m["steady"] = mae_json(steady[r.method.name].all);
-    if (!raw) {
+    if (reference) {
+      m["ratio_to_reference"] = ratio_json(a.all, all[reference->method.name].all);
+      m["steady_ratio_to_reference"] = ratio_json(steady[r.method.name].all, steady[reference->method.name].all);
+    }
+    if (r.method.yardstick != Method::Yardstick::kNone) {
+      m["tuning"] = tuning_json(r.run.tuning);
+      if (oracle) {
+        m["ratio_to_oracle"] = ratio_json(a.all, all[oracle->method.name].all);
+        m["steady_ratio_to_oracle"] = ratio_json(steady[r.method.name].all, steady[oracle->method.name].all);
+      }
+    } else if (!raw) {
       m["before_first_bias"] = mae_json(a.unbiased);
       m["bias_seconds_per_100_tracks"] = r.run.seconds_per_100_tracks();
       m["bias_versions"] = r.run.biases.size();
@@ -273,8 +312,10 @@ void print_radar_report(const json& r, std::ostream& out) {
       << "mean absolute errors against the TRUTH (noiseless trajectory at each state's time), radar polar frame;\n"
       << "states counted after " << r.at("settle_s") << " s of each track; time = bias computation per 100 tracks\n\n";
   out << std::left << std::setw(12) << "method" << std::right << std::setw(10) << "range m" << std::setw(11) << "elev deg"
-      << std::setw(11) << "azim deg" << std::setw(10) << "time s" << std::setw(20) << "x oracle r/e/a" << "   non-cooperative r/e/a\n";
-  auto row = [&](const std::string& name, const json& m, const char* key, const char* ratio_key, bool with_time) {
+      << std::setw(11) << "azim deg" << std::setw(10) << "time s" << std::setw(20) << "x oracle r/e/a" << std::setw(20)
+      << "x reference r/e/a" << "   non-cooperative r/e/a\n";
+  auto row = [&](const std::string& name, const json& m, const char* key, const char* ratio_key, const char* ref_key,
+                 bool with_time) {
     const auto& a = m.at(key);
     std::ostringstream os;
     os << std::fixed << std::left << std::setw(12) << name << std::right << std::setw(10) << std::setprecision(2)
@@ -289,6 +330,12 @@ void print_radar_report(const json& r, std::ostream& out) {
     } else {
       os << std::setw(20) << "-";
     }
+    if (m.contains(ref_key)) {
+      const auto& q = m.at(ref_key);
+      os << std::setw(20) << (fixed(q.at("range"), 2) + "/" + fixed(q.at("elevation"), 2) + "/" + fixed(q.at("azimuth"), 2));
+    } else {
+      os << std::setw(20) << "-";
+    }
     if (with_time) {
       const auto& nc = m.at("non_cooperative");
       if (nc.at("n").get<std::size_t>() > 0)
@@ -297,12 +344,31 @@ void print_radar_report(const json& r, std::ostream& out) {
     out << os.str() << "\n";
   };
   const auto& order = r.at("method_order");
-  for (const auto& n : order) row(n, methods.at(n.get<std::string>()), "all", "ratio_to_oracle", true);
+  for (const auto& n : order) row(n, methods.at(n.get<std::string>()), "all", "ratio_to_oracle", "ratio_to_reference", true);
   if (r.at("steady_from_unix_s").is_null()) out << "\nsteady state: " << r.at("steady_note").get<std::string>() << "\n";
   else
     out << "\nsteady state: the same states for every method, from " << fixed(r.at("steady_from_s"), 0)
         << " s into the scenario (after radreg's first bias)\n";
-  for (const auto& n : order) row(n, methods.at(n.get<std::string>()), "steady", "steady_ratio_to_oracle", false);
+  for (const auto& n : order) row(n, methods.at(n.get<std::string>()), "steady", "steady_ratio_to_oracle", "steady_ratio_to_reference", false);
+  for (const auto& n : order) {
+    const json& mv = methods.at(n.get<std::string>());
+    if (!mv.contains("tuning")) continue;
+    const json& t = mv.at("tuning");
+    out << "  " << n.get<std::string>() << ": ";
+    if (!t.at("available").get<bool>()) {
+      out << t.at("why_not").get<std::string>() << "\n";
+      continue;
+    }
+    out << "tuned on the truth, chosen";
+    for (auto it = t.at("chosen").begin(); it != t.at("chosen").end(); ++it) out << " " << it.key() << " " << it.value().get<double>();
+    out << " m2/s3" << (t.at("chosen_at_grid_edge").get<bool>() ? " (at the grid's edge)" : "");
+    if (t.contains("filter_steady")) {
+      const auto& f = t.at("filter_steady");
+      out << "; its forward CV filter " << fixed(f.at("range_m"), 2) << " / " << fixed(f.at("elevation_deg"), 4) << " / "
+          << fixed(f.at("azimuth_deg"), 4);
+    }
+    out << "\n";
+  }
 
   out << "\ntracking (SIAP, GOSPA c " << "2000 m, p 2, alpha 2), published tracks against the truths in coverage:\n";
   out << std::left << std::setw(12) << "method" << std::right << std::setw(8) << "compl" << std::setw(8) << "ambig" << std::setw(8)
