@@ -76,6 +76,11 @@ double score_of(const PolarMae& m, const PolarMae& raw) {
   return m.n > 0 ? s : std::numeric_limits<double>::infinity();
 }
 
+template <std::size_t N>
+bool at_edge(double v, const double (&grid)[N]) {
+  return v == grid[0] || v == grid[N - 1];
+}
+
 template <class RunFn>
 TunedRun tune(const SimOutput& sim, std::size_t radar, double settle_s, Time t_from,
               const std::vector<std::vector<double>>& grid, RunFn run) {
@@ -105,10 +110,11 @@ TunedRun run_reference(const SimOutput& sim, std::size_t radar, double settle_s,
   const std::vector<RefTrack> tracks = reference_tracks(sim, radar, why_not);
   std::vector<std::vector<double>> grid;
   for (double lo : kReferenceQLow)
-    for (double hi : kReferenceQHigh) grid.push_back({lo, hi});
+    for (double hi : kReferenceQHigh)
+      for (double rho : kVerticalRatio) grid.push_back({lo, hi, rho});
   auto run = [&](const std::vector<double>& q) {
     ImmConfig cfg;
-    cfg.models = {MotionModel{0.0, q[0], q[0]}, MotionModel{0.0, q[1], q[1]}};
+    cfg.models = {MotionModel{0.0, q[0], q[0] * q[2]}, MotionModel{0.0, q[1], q[1] * q[2]}};
     cfg.p_stay = kReferencePStay;
     std::vector<ScoredState> states;
     for (std::size_t k = 0; k < tracks.size(); ++k) {
@@ -129,10 +135,11 @@ TunedRun run_reference(const SimOutput& sim, std::size_t radar, double settle_s,
   TunedRun r = tune(sim, radar, settle_s, t_from, grid, run);
   Tuning& t = r.tuning;
   t.available = true;
-  t.model = "IMM (Blom-Bar-Shalom) of CV low q and CV high q, CWNA q on every axis, p_stay 0.95, true bias, exact noise";
-  t.q_names = {"q_low", "q_high"};
-  t.chosen_at_grid_edge = t.chosen[0] == kReferenceQLow[0] || t.chosen[0] == std::end(kReferenceQLow)[-1] ||
-                          t.chosen[1] == kReferenceQHigh[0] || t.chosen[1] == std::end(kReferenceQHigh)[-1];
+  t.model = "IMM (Blom-Bar-Shalom) of CV low q and CV high q, CWNA, vertical q = horizontal q x vertical_ratio, "
+            "p_stay 0.95, true bias, exact noise";
+  t.q_names = {"q_low", "q_high", "vertical_ratio"};
+  t.chosen_at_grid_edge = at_edge(t.chosen[0], kReferenceQLow) || at_edge(t.chosen[1], kReferenceQHigh) ||
+                          at_edge(t.chosen[2], kVerticalRatio);
   t.tracks = tracks.size();
   return r;
 }
@@ -146,10 +153,12 @@ TunedRun run_smoother(const SimOutput& sim, std::size_t radar, double settle_s, 
     return r;
   }
   std::vector<std::vector<double>> grid;
-  for (double q : kSmootherQ) grid.push_back({q});
+  for (double q : kSmootherQ)
+    for (double rho : kVerticalRatio) grid.push_back({q, rho});
   auto run_both = [&](const std::vector<double>& q, std::vector<ScoredState>* filtered) {
     CvConfig cfg;
-    cfg.q_horizontal = cfg.q_vertical = q[0];
+    cfg.q_horizontal = q[0];
+    cfg.q_vertical = q[0] * q[1];
     std::vector<ScoredState> states;
     for (std::size_t k = 0; k < tracks.size(); ++k) {
       std::vector<KalmanStep> steps = cv_forward(tracks[k].plots, cfg);
@@ -166,9 +175,10 @@ TunedRun run_smoother(const SimOutput& sim, std::size_t radar, double settle_s, 
   run_both(r.tuning.chosen, &filtered);
   Tuning& t = r.tuning;
   t.available = true;
-  t.model = "fixed-interval RTS smoother of a CV Kalman filter, CWNA q on every axis, true bias, exact noise";
-  t.q_names = {"q"};
-  t.chosen_at_grid_edge = t.chosen[0] == kSmootherQ[0] || t.chosen[0] == std::end(kSmootherQ)[-1];
+  t.model = "fixed-interval RTS smoother of a CV Kalman filter, CWNA, vertical q = q x vertical_ratio, true bias, "
+            "exact noise";
+  t.q_names = {"q", "vertical_ratio"};
+  t.chosen_at_grid_edge = at_edge(t.chosen[0], kSmootherQ) || at_edge(t.chosen[1], kVerticalRatio);
   t.filter_steady = score_states(sim, radar, filtered, settle_s, t_from).all;
   t.tracks = tracks.size();
   return r;

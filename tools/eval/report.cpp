@@ -361,7 +361,7 @@ void print_radar_report(const json& r, std::ostream& out) {
     }
     out << "tuned on the truth, chosen";
     for (auto it = t.at("chosen").begin(); it != t.at("chosen").end(); ++it) out << " " << it.key() << " " << it.value().get<double>();
-    out << " m2/s3" << (t.at("chosen_at_grid_edge").get<bool>() ? " (at the grid's edge)" : "");
+    out << " (q in m2/s3)" << (t.at("chosen_at_grid_edge").get<bool>() ? ", at the grid's edge" : "");
     if (t.contains("filter_steady")) {
       const auto& f = t.at("filter_steady");
       out << "; its forward CV filter " << fixed(f.at("range_m"), 2) << " / " << fixed(f.at("elevation_deg"), 4) << " / "
