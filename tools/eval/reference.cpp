@@ -111,11 +111,12 @@ TunedRun run_reference(const SimOutput& sim, std::size_t radar, double settle_s,
   std::vector<std::vector<double>> grid;
   for (double lo : kReferenceQLow)
     for (double hi : kReferenceQHigh)
-      for (double rho : kVerticalRatio) grid.push_back({lo, hi, rho});
+      for (double rho : kVerticalRatio)
+        for (double p : kReferencePStay) grid.push_back({lo, hi, rho, p});
   auto run = [&](const std::vector<double>& q) {
     ImmConfig cfg;
     cfg.models = {MotionModel{0.0, q[0], q[0] * q[2]}, MotionModel{0.0, q[1], q[1] * q[2]}};
-    cfg.p_stay = kReferencePStay;
+    cfg.p_stay = q[3];
     std::vector<ScoredState> states;
     for (std::size_t k = 0; k < tracks.size(); ++k) {
       ImmFilter f(cfg);
@@ -136,10 +137,10 @@ TunedRun run_reference(const SimOutput& sim, std::size_t radar, double settle_s,
   Tuning& t = r.tuning;
   t.available = true;
   t.model = "IMM (Blom-Bar-Shalom) of CV low q and CV high q, CWNA, vertical q = horizontal q x vertical_ratio, "
-            "p_stay 0.95, true bias, exact noise";
-  t.q_names = {"q_low", "q_high", "vertical_ratio"};
+            "p_stay on the diagonal of the transition matrix, true bias, exact noise";
+  t.q_names = {"q_low", "q_high", "vertical_ratio", "p_stay"};
   t.chosen_at_grid_edge = at_edge(t.chosen[0], kReferenceQLow) || at_edge(t.chosen[1], kReferenceQHigh) ||
-                          at_edge(t.chosen[2], kVerticalRatio);
+                          at_edge(t.chosen[2], kVerticalRatio);  // p_stay: two values, not a range
   t.tracks = tracks.size();
   return r;
 }

@@ -15,9 +15,10 @@
 // reference (no states; `available` false in the JSON).
 //
 // reference: Blom–Bar-Shalom IMM (tracking/imm.hpp) of two constant-velocity models, "CV low q"
-// and "CV high q" (CWNA; each model's vertical q = its horizontal q × a vertical ratio), π uniform
-// with p_stay 0.95 per update, uniform prior. (q_low, q_high, vertical_ratio) from the grid
-// kReferenceQLow × kReferenceQHigh × kVerticalRatio (4 × 4 × 4), chosen by the steady-state score Σ_axis MAE_axis / raw MAE_axis (range,
+// and "CV high q" (CWNA; each model's vertical q = its horizontal q × a vertical ratio), π with
+// p_stay on the diagonal per update, uniform prior. (q_low, q_high, vertical_ratio, p_stay) from
+// the grid kReferenceQLow × kReferenceQHigh × kVerticalRatio × kReferencePStay (4 × 4 × 4 × 2),
+// chosen by the steady-state score Σ_axis MAE_axis / raw MAE_axis (range,
 // azimuth, elevation; the raw plots' steady MAE of the same radar) — the run with the lowest
 // score is the reference's states.
 // smoother: CV Kalman (tracking/rts.hpp cv_forward) with q over kSmootherQ × kVerticalRatio, then
@@ -37,12 +38,12 @@ inline constexpr double kReferenceQLow[] = {0.0003, 0.003, 0.03, 0.3};      ///<
 inline constexpr double kReferenceQHigh[] = {10.0, 100.0, 1000.0, 10000.0};  ///< horizontal q of CV high, m²/s³
 /// Vertical q of each model = its horizontal q × this ratio (aircraft accelerate far less up).
 inline constexpr double kVerticalRatio[] = {0.0001, 0.001, 0.01, 0.1};
-inline constexpr double kReferencePStay = 0.95;
+inline constexpr double kReferencePStay[] = {0.95, 0.99};  ///< diagonal of π, per update
 inline constexpr double kSmootherQ[] = {1.0, 3.0, 10.0, 30.0, 100.0, 300.0};  ///< horizontal, m²/s³
 
 /// One point of a tuning grid and its steady-state score.
 struct TuningPoint {
-  std::vector<double> q;  ///< the point (reference: q_low, q_high, vertical_ratio; smoother: q, vertical_ratio)
+  std::vector<double> q;  ///< the point (reference: q_low, q_high, vertical_ratio, p_stay; smoother: q, vertical_ratio)
   PolarMae steady;
   double score = 0.0;
 };
