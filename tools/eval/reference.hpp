@@ -18,12 +18,14 @@
 // and "CV high q" (CWNA; each model's vertical q = its horizontal q × a vertical ratio), π with
 // p_stay on the diagonal per update, uniform prior. (q_low, q_high, vertical_ratio, p_stay) from
 // the grid kReferenceQLow × kReferenceQHigh × kVerticalRatio × kReferencePStay (4 × 4 × 4 × 2),
-// chosen by the steady-state score Σ_axis MAE_axis / raw MAE_axis (range,
-// azimuth, elevation; the raw plots' steady MAE of the same radar) — the run with the lowest
-// score is the reference's states.
+// chosen by the steady-state score Σ_axis MAE_axis / raw MAE_axis (range, azimuth, elevation;
+// the raw plots' steady MAE of the same radar): the run with the lowest score is the reference's
+// states. Other model sets were tried on paper-s2, primary-polar and primary-clutter: adding
+// coordinated turns at ±2 °/s (q_high) did not help (range/azimuth within 1 %, elevation 3–5 %
+// worse), p_stay 0.8 was worse on range and azimuth.
 // smoother: CV Kalman (tracking/rts.hpp cv_forward) with q over kSmootherQ × kVerticalRatio, then
-// rts_smooth; the (q, vertical_ratio) whose smoothed states score lowest is chosen; the forward filter's steady MAE at that q is
-// reported too.
+// rts_smooth; the (q, vertical_ratio) whose smoothed states score lowest is chosen; the forward
+// filter's steady MAE at that point is reported too.
 #pragma once
 
 #include <string>
