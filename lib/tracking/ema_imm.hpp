@@ -36,9 +36,14 @@ struct EmaImmConfig {
   int half_width = 1;              ///< boundary models on each side of the centre
   double initial_centre_dps = 0.0; ///< the group starts centred on the grid point nearest this
   bool expected_model = true;      ///< false: variable-structure IMM without augmentation
-  double q_cv_horizontal = 0.5;    ///< q (m²/s³) of the ω = 0 grid model
-  double q_turn_horizontal = 2.0;  ///< q of the other grid models and of the expected model
-  double q_vertical = 0.1;         ///< q of every model on the up axis
+  // Process noise: one set for every radar and scenario, chosen on the oracle (true bias) over
+  // paper-s2, primary-polar and primary-clutter — steady MAE range/elev/azim with 0.5/2/0.1:
+  // 54.6/0.0294/0.0441, 33.7/0.0492/0.0691, 32.8/0.0499/0.0637; with 0.1/200/0.03: 47.1/0.0284/
+  // 0.0430, 27.7/0.0466/0.0549, 29.9/0.0473/0.0566 (better on every axis of every scenario). A
+  // quiet straight-flight model and wide turn models: the mixture carries the manoeuvres.
+  double q_cv_horizontal = 0.1;    ///< q (m²/s³) of the ω = 0 grid model
+  double q_turn_horizontal = 200.0;///< q of the other grid models and of the expected model
+  double q_vertical = 0.03;        ///< q of every model on the up axis
   double p_stay = 0.95;            ///< diagonal of the per-update transition matrix
   double init_speed_sigma_mps = 150.0;
   double init_vertical_speed_sigma_mps = 20.0;
@@ -79,7 +84,7 @@ class EmaImmFilter : public ImmCore {
   int half_width_ = 1;
   int initial_centre_ = 0;
   bool augment_ = true;
-  double q_cv_ = 0.5, q_turn_ = 2.0, q_v_ = 0.1, p_stay_ = 0.95;
+  double q_cv_ = 0.1, q_turn_ = 200.0, q_v_ = 0.03, p_stay_ = 0.95;
 
   std::array<int, kMaxImmModels> grid_index_{};
   int centre_ = 0;

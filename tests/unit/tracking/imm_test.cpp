@@ -231,12 +231,23 @@ TEST(Imm, RejectsOutOfOrderAndBadConfig) {
 }
 
 // --- EMA-IMM ------------------------------------------------------------------------------------
+// The EMA mechanism (the expected model following the turn rate, the sliding group) is tested
+// with the paper's process noise (q_cv 0.5, q_turn 2, q_v 0.1): small turn-model noise is what
+// lets the models tell turn rates apart. radreg's defaults (ema_imm.hpp: 0.1 / 200 / 0.03,
+// chosen on realistic trajectories) trade that discrimination for accuracy on real aircraft.
+EmaImmConfig paper_q() {
+  EmaImmConfig c;
+  c.q_cv_horizontal = 0.5;
+  c.q_turn_horizontal = 2.0;
+  c.q_vertical = 0.1;
+  return c;
+}
 
 TEST(EmaImm, ExpectedModelTracksTheTrueTurnRate) {
   auto expected = [](const EmaImmFilter& f) { return f.expected_turn_rate_dps(); };
   // 2.25 lies between grid points; 5 lies outside the fixed IMM's set.
   for (double rate : {3.0, -3.0, 2.25, 5.0}) {
-    const ModeStats m = mode_stats(rate, 20, EmaImmFilter{}, expected);
+    const ModeStats m = mode_stats(rate, 20, EmaImmFilter{paper_q()}, expected);
     EXPECT_NEAR(m.expected_rate_turn, rate, 0.3) << rate;
     EXPECT_NEAR(m.expected_rate_straight, 0.0, 0.2) << rate;
     EXPECT_GT(m.p_turn_sign, 0.9) << rate;
@@ -250,7 +261,7 @@ TEST(EmaImm, AccuracyOnTurnsVersusFixedImm) {
   for (double rate : {3.0, -3.0, 2.25, 1.0}) {
     const auto truth = turning_track(rate);
     const Errors imm = mc_errors(truth, 20, 100, 160, ImmFilter{});
-    const Errors ema = mc_errors(truth, 20, 100, 160, EmaImmFilter{});
+    const Errors ema = mc_errors(truth, 20, 100, 160, EmaImmFilter{paper_q()});
     // Rates the fixed set holds (or nearly): same accuracy within 10 %.
     EXPECT_LT(ema.rms_turn, 1.10 * imm.rms_turn) << rate << ": " << ema.rms_turn << " vs " << imm.rms_turn;
     EXPECT_LT(ema.rms_all, 1.05 * imm.rms_all) << rate;
@@ -258,7 +269,7 @@ TEST(EmaImm, AccuracyOnTurnsVersusFixedImm) {
   // A rate outside the fixed set: the variable structure follows it, the fixed IMM cannot.
   const auto truth = turning_track(5.0);
   const Errors imm = mc_errors(truth, 20, 100, 160, ImmFilter{});
-  const Errors ema = mc_errors(truth, 20, 100, 160, EmaImmFilter{});
+  const Errors ema = mc_errors(truth, 20, 100, 160, EmaImmFilter{paper_q()});
   EXPECT_LT(ema.rms_turn, 0.7 * imm.rms_turn) << ema.rms_turn << " vs " << imm.rms_turn;
   // Straight flight: no loss.
   const auto straight = test::fly(start_state(), {{400.0, 0.0}}, kT);
@@ -269,11 +280,12 @@ TEST(EmaImm, AccuracyOnTurnsVersusFixedImm) {
 
 TEST(EmaImm, NotOverconfidentOnStraightTracks) {
   constexpr int kRuns = 50, kSteps = 100, kFirst = 5;
-  const NeesSummary a = summarise(mean_nees(EmaImmFilter{}, 1.0, kRuns, kSteps), kRuns, kFirst);
+  // (the synthetic truth's random accelerations, q = 1 and 0.5 m²/s³, match the paper's q)
+  const NeesSummary a = summarise(mean_nees(EmaImmFilter{paper_q()}, 1.0, kRuns, kSteps), kRuns, kFirst);
   EXPECT_GE(a.inside, 0.75);
   EXPECT_LE(a.above, 0.05);
   EXPECT_NEAR(a.grand_mean, 6.0, 0.75);
-  const NeesSummary b = summarise(mean_nees(EmaImmFilter{}, 0.5, kRuns, kSteps), kRuns, kFirst);
+  const NeesSummary b = summarise(mean_nees(EmaImmFilter{paper_q()}, 0.5, kRuns, kSteps), kRuns, kFirst);
   EXPECT_LE(b.above, 0.05);
   EXPECT_GT(b.grand_mean, 4.5);
 }
