@@ -1,1 +1,1 @@
-radreg_area(asterix radreg_types)
+radreg_area(asterix radreg_types radreg_geo)

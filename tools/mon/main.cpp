@@ -1,6 +1,7 @@
 // radreg-mon: a terminal monitor of running radregd instances, over DDS (DaemonStatus and
 // BiasEstimate). A live table per radar: bias, its age and version, tracks, associations,
-// rejected samples by reason, hot-path latency. `--once --json` prints one snapshot for scripts.
+// rejected samples by reason, hot-path latency. `--once --json` prints one snapshot for scripts;
+// `--format openmetrics|prometheus` prints metrics for Prometheus or node-exporter (metrics.hpp).
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -18,6 +19,7 @@
 #include "dds/node.hpp"
 #include "dds/reader.hpp"
 #include "dds/status.hpp"
+#include "mon/metrics.hpp"
 #include "radregPubSubTypes.h"
 
 namespace rd = radreg::dds;
@@ -103,23 +105,40 @@ std::string table(const nlohmann::json& j) {
   return os.str();
 }
 
-void usage() { std::cerr << "usage: radreg-mon [--domain N] [--profiles XML] [--once] [--json] [--timeout S]\n"; }
+void usage() {
+  std::cerr << "usage: radreg-mon [--domain N] [--profiles XML] [--once] [--format table|json|openmetrics|prometheus]\n"
+               "                  [--json] [--timeout S]\n"
+               "  --once          print one snapshot and exit (3 when no radregd answered within --timeout)\n"
+               "  --format F      table (default), json (= --json), openmetrics (OpenMetrics 1.0 text) or\n"
+               "                  prometheus (text format 0.0.4, for node-exporter's textfile collector)\n";
+}
+
+std::string render(const nlohmann::json& j, const std::string& format, bool live) {
+  if (format == "json") return live ? j.dump() : j.dump(2);
+  if (format == "openmetrics") return radreg::mon::format_metrics(j, radreg::mon::MetricsFormat::kOpenMetrics);
+  if (format == "prometheus") return radreg::mon::format_metrics(j, radreg::mon::MetricsFormat::kPrometheus);
+  return table(j);
+}
 }  // namespace
 
 int main(int argc, char** argv) {
   int domain = 0;
   std::string profiles;
-  bool once = false, json = false;
+  bool once = false;
+  std::string format = "table";
   double timeout = 10;
   if (const int rc = radreg::parse_arguments("radreg-mon", usage, [&] {
         for (radreg::Args a(argc, argv); a.next();) {
           if (a.is("--domain")) domain = a.int_value();
           else if (a.is("--profiles")) profiles = a.value();
           else if (a.is("--once")) once = true;
-          else if (a.is("--json")) json = true;
+          else if (a.is("--json")) format = "json";
+          else if (a.is("--format")) format = a.value();
           else if (a.is("--timeout")) timeout = a.double_value();
           else throw radreg::UsageError("unknown option " + a.flag());
         }
+        if (format != "table" && format != "json" && format != "openmetrics" && format != "prometheus")
+          throw radreg::UsageError("--format: table, json, openmetrics or prometheus, not " + format);
       });
       rc >= 0)
     return rc;
@@ -159,13 +178,14 @@ int main(int argc, char** argv) {
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(200));  // let the transient-local biases arrive
       const auto j = snapshot(st);
-      std::cout << (json ? j.dump(2) : table(j)) << std::endl;
+      std::cout << render(j, format, false) << std::flush;
+      if (format == "json" || format == "table") std::cout << std::endl;
       return 0;
     }
     while (!g_stop) {
       const auto j = snapshot(st);
-      if (json) std::cout << j.dump() << std::endl;
-      else std::cout << "\033[H\033[2J" << table(j) << std::flush;
+      if (format == "table") std::cout << "\033[H\033[2J" << table(j) << std::flush;
+      else std::cout << render(j, format, true) << (format == "json" ? "\n" : "") << std::flush;
       std::this_thread::sleep_for(std::chrono::seconds(1));
     }
     return 0;

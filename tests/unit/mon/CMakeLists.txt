@@ -1,0 +1,1 @@
+radreg_unit_test(mon radreg_mon_metrics)
