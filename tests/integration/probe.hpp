@@ -80,12 +80,18 @@ class Probe {
     plots_in_.clear();
     adsb_in_.clear();
     tracks_.clear();
+    track_arrivals_.clear();
     biases_.clear();
     has_status_ = false;
   }
   std::vector<FilteredTrack> tracks() {
     std::lock_guard lk(mu_);
     return tracks_;
+  }
+  /// When each of tracks() arrived (steady clock), same order.
+  std::vector<std::chrono::steady_clock::time_point> track_arrivals() {
+    std::lock_guard lk(mu_);
+    return track_arrivals_;
   }
   std::vector<BiasEstimate> biases() {
     std::lock_guard lk(mu_);
@@ -125,6 +131,7 @@ class Probe {
 
   std::mutex mu_;
   std::vector<FilteredTrack> tracks_;
+  std::vector<std::chrono::steady_clock::time_point> track_arrivals_;
   std::vector<BiasEstimate> biases_;
   std::vector<RadarPlot> plots_in_;
   std::vector<AdsbReport> adsb_in_;
@@ -133,6 +140,7 @@ class Probe {
   L<msg::FilteredTrack, TrackFn> lt_{[this](const msg::FilteredTrack& m) {
     std::lock_guard lk(mu_);
     tracks_.push_back(radreg::dds::from_msg(m));
+    track_arrivals_.push_back(std::chrono::steady_clock::now());
   }};
   L<msg::BiasEstimate, BiasFn> lb_{[this](const msg::BiasEstimate& m) {
     std::lock_guard lk(mu_);
