@@ -59,6 +59,8 @@ foreach(f ${RADREG_CONFFILES})
 endforeach()
 install(FILES systemd/radregd.service DESTINATION lib/systemd/system)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES systemd/examples/radreg-metrics.service systemd/examples/radreg-metrics.timer systemd/examples/README.md
+        DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
 
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME radreg)

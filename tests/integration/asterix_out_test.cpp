@@ -236,9 +236,15 @@ TEST(AsterixOut, EveryFilteredTrackIsACat062RecordOnUdpAndInTheFile) {
     latency_us.push_back(std::chrono::duration<double, std::micro>(dgs[c.datagram].at - arrived[k]).count());
   }
   EXPECT_EQ(missing, 0u);
-  std::set<TrackNumber> numbers;
-  for (const auto& p : sim.radars.at(0).plots) numbers.insert(p.plot.track_number);
-  EXPECT_EQ(number_of.size(), numbers.size()) << "one system track per radar track";
+  // a bijection: as many system track numbers as radreg tracks, each radar track among them
+  std::set<std::tuple<SensorId, TrackNumber, NumberOwner>> keys;
+  for (const auto& t : tracks) keys.insert({t.sensor, t.track_number, t.number_owner});
+  EXPECT_EQ(number_of.size(), keys.size());
+  EXPECT_EQ(track_of.size(), keys.size());
+  std::set<TrackNumber> without_system_number;
+  for (const auto& p : sim.radars.at(0).plots)
+    if (!number_of.count({1u, p.plot.track_number, NumberOwner::kRadar})) without_system_number.insert(p.plot.track_number);
+  EXPECT_TRUE(without_system_number.empty()) << without_system_number.size() << " radar tracks without a system track";
   std::cout << "[ latency  ] FilteredTrack -> CAT062 datagram (probe's sample arrival to the test's UDP receive, "
             << latency_us.size() << " records): p50 " << percentile(latency_us, 0.5) << " us, p99 "
             << percentile(latency_us, 0.99) << " us, max " << percentile(latency_us, 1.0) << " us; "

@@ -106,8 +106,10 @@ TEST(TrackOut, VelocityIsRotatedIntoTheNorthAtTheTarget) {
   const FilteredTrack east = track_at(1, 1, 0.0, {200e3, 0, 9e3}, {0.0, 250.0, 0.0});
   const Eigen::Vector2d v = velocity_at_target(east);
   const double turn_deg = std::atan2(v.x(), v.y()) * 180.0 / M_PI;  // heading at the target
-  EXPECT_LT(turn_deg, -1.5) << "north at the site points west of north at the target";
-  EXPECT_GT(turn_deg, -2.0);
+  // the site's north, carried 200 km east, points east of the local north there (the meridians
+  // converge towards the pole): a heading of ~ +1.7 deg
+  EXPECT_GT(turn_deg, 1.5);
+  EXPECT_LT(turn_deg, 2.0);
   EXPECT_NEAR(v.norm(), 250.0, 0.5);
 }
 
