@@ -29,6 +29,7 @@
 
 using namespace radreg;
 namespace ax = radreg::asterix;
+namespace rd = radreg::dds;
 using Clock = std::chrono::steady_clock;
 
 namespace {
@@ -126,7 +127,7 @@ class Output {
       ++other_sensor_;
       return;
     }
-    const FilteredTrack t = dds::from_msg(m);
+    const FilteredTrack t = rd::from_msg(m);
     const auto n = numbers_.assign(t);
     if (!n) {
       ++no_number_;
@@ -207,16 +208,16 @@ int main(int argc, char** argv) {
     cfg.release_after_s = o.release_after;
     Output out(o, cfg);  // the outputs first, so that a bad address or file fails fast
 
-    dds::NodeOptions no;
+    rd::NodeOptions no;
     no.domain_id = o.domain;
     no.profiles_file = o.profiles;
     no.name = "radreg-asterix-out";
-    dds::Node node(no);
-    auto* topic = node.topic(dds::kTopicFilteredTrack, dds::fdds::TypeSupport(new msg::FilteredTrackPubSubType()));
-    auto listener = dds::make_listener<msg::FilteredTrack>([&](const msg::FilteredTrack& m) { out.on_track(m); });
-    auto* reader = node.reader(topic, dds::Stream::kTracks, listener.get(), 2000);
+    rd::Node node(no);
+    auto* topic = node.topic(rd::kTopicFilteredTrack, rd::fdds::TypeSupport(new msg::FilteredTrackPubSubType()));
+    auto listener = rd::make_listener<msg::FilteredTrack>([&](const msg::FilteredTrack& m) { out.on_track(m); });
+    auto* reader = node.reader(topic, rd::Stream::kTracks, listener.get(), 2000);
     if (o.wait_writers > 0 &&
-        !dds::Node::wait_matched(reader, o.wait_writers, std::chrono::milliseconds(static_cast<long long>(o.wait_timeout * 1000)))) {
+        !rd::Node::wait_matched(reader, o.wait_writers, std::chrono::milliseconds(static_cast<long long>(o.wait_timeout * 1000)))) {
       std::cerr << "radreg-asterix-out: no FilteredTrack writer matched within " << o.wait_timeout << " s on domain " << o.domain << "\n";
       return 3;
     }
