@@ -99,7 +99,7 @@ std::string format_metrics(const nlohmann::json& snapshot, MetricsFormat fmt) {
       for (const char* stat : {"p50", "p99", "max"})
         fam.add("radreg_hot_path_latency_seconds", "gauge", "seconds",
                 "Plot received to FilteredTrack written, over the last status period.",
-                inst + ",stat=\"" + stat + "\"", num(i.at("latency_us"), stat) * 1e-6);
+                inst + ",stat=\"" + stat + "\"", num(i.at("latency_us"), stat) / 1e6);
     if (!i.contains("sensors")) continue;
     for (const auto& s : i.at("sensors")) {
       const std::string l = inst + ",sensor=\"" + number(num(s, "sensor")) + "\"";
