@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -135,6 +136,38 @@ std::vector<std::size_t> match(const std::vector<FilteredTrack>& tracks, const s
   return out;
 }
 
+/// tshark's reading (Wireshark's ASTERIX dissector) of each datagram: per frame, the fields
+/// I040, I105 LAT/LON, I185 VX/VY and I380 ADR as tshark shows them ("" when absent).
+std::vector<std::vector<std::string>> tshark_fields(const std::vector<std::vector<std::uint8_t>>& blocks,
+                                                    const fs::path& dir, int* status) {
+  std::vector<ax::UdpDatagram> dgs(blocks.size());
+  for (std::size_t i = 0; i < blocks.size(); ++i) {
+    dgs[i].time = static_cast<double>(i);
+    dgs[i].src_ip = 0x7F000001;
+    dgs[i].dst_ip = 0x7F000001;
+    dgs[i].src_port = dgs[i].dst_port = 8600;
+    dgs[i].payload = blocks[i];
+  }
+  std::vector<std::uint8_t> pcap;
+  EXPECT_FALSE(ax::write_pcap(dgs, pcap));
+  const fs::path path = dir / "out.pcap", txt = dir / "tshark.txt";
+  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(pcap.data()), static_cast<std::streamsize>(pcap.size()));
+  const std::string cmd = "tshark -n -r '" + path.string() + "' -d 'udp.port==8600,asterix' -T fields -E separator=/t" +
+                          " -e asterix.062_040_VALUE -e asterix.062_105_LAT -e asterix.062_105_LON -e asterix.062_185_VX" +
+                          " -e asterix.062_185_VY -e asterix.062_380_ADR_VALUE > '" + txt.string() + "' 2>/dev/null";
+  *status = std::system(cmd.c_str());
+  std::vector<std::vector<std::string>> out;
+  std::ifstream in(txt);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> f;
+    std::size_t a = 0;
+    for (std::size_t b; (b = line.find('\t', a)) != std::string::npos; a = b + 1) f.push_back(line.substr(a, b - a));
+    f.push_back(line.substr(a));
+    out.push_back(f);
+  }
+  return out;
+}
+
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return std::nan("");
   std::sort(v.begin(), v.end());
@@ -249,6 +282,30 @@ TEST(AsterixOut, EveryFilteredTrackIsACat062RecordOnUdpAndInTheFile) {
             << latency_us.size() << " records): p50 " << percentile(latency_us, 0.5) << " us, p99 "
             << percentile(latency_us, 0.99) << " us, max " << percentile(latency_us, 1.0) << " us; "
             << with_address << " records with an I380 address\n";
+  // Wireshark's dissector reads every datagram as one CAT062 record with the values decoded here
+  if (std::system("tshark -v > /dev/null 2>&1") == 0) {
+    int status = -1;
+    const auto ts = tshark_fields(udp_blocks, run.dir, &status);
+    EXPECT_EQ(status, 0);
+    ASSERT_EQ(ts.size(), from_udp.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < ts.size(); ++i) {
+      const ax::cat062::Record& r = from_udp[i].rec;
+      const auto& f = ts[i];
+      auto same = [](const std::string& s, double v) { return !s.empty() && std::abs(std::strtod(s.c_str(), nullptr) - v) <= 1e-9 * std::max(1.0, std::abs(v)); };
+      const bool ok = f.size() == 6 && same(f[0], *r.track_number) && same(f[1], r.position->lat_deg) &&
+                      same(f[2], r.position->lon_deg) && same(f[3], r.velocity->x) && same(f[4], r.velocity->y) &&
+                      (r.aircraft ? !f[5].empty() && std::strtoul(f[5].c_str(), nullptr, 0) == *r.aircraft->address : f[5].empty());
+      if (!ok && ++differ <= 5) ADD_FAILURE() << "datagram " << i << ": tshark shows " << testing::PrintToString(f);
+    }
+    EXPECT_EQ(differ, 0u);
+    std::cout << "[ tshark   ] " << ts.size() << " CAT062 datagrams of radreg-asterix-out read by tshark, " << differ
+              << " differing\n";
+  } else if (const char* allow = std::getenv("RADREG_ALLOW_NO_TSHARK"); allow && std::string(allow) == "1") {
+    std::cout << "[ tshark   ] not installed: the output was not read by Wireshark's dissector (RADREG_ALLOW_NO_TSHARK=1)\n";
+  } else {
+    ADD_FAILURE() << "tshark (Debian package 'tshark') is needed to check the output against Wireshark's dissector";
+  }
   std::ifstream sin(stats);
   const nlohmann::json st = nlohmann::json::parse(sin);
   EXPECT_EQ(st["counters"]["cat062.sent_udp"].get<std::size_t>(), tracks.size());
