@@ -1,6 +1,8 @@
 // radregd as a service: bad input over DDS, restart from state, a radar without ADS-B.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <Eigen/Geometry>
 
 #include <cmath>
@@ -108,6 +110,21 @@ TEST(Service, BadSamplesAreCountedByReasonAndDropped) {
     EXPECT_EQ(j["instances"][0]["counters"][std::string(counter_name(plot_rejected(Reject::kAzimuth)))], 2);
     EXPECT_EQ(j["instances"][0]["sensors"][0]["sensor"], 1);
     EXPECT_EQ(j["instances"][0]["sensors"][0]["tracks"], 2);  // the handshake's track and the good plot's
+  }
+  // ... and as OpenMetrics text for Prometheus (names: tools/mon/metrics.hpp)
+  Process om(cat({kBin + "/tools/radreg-mon", "--once", "--format", "openmetrics", "--timeout", "10"}, run.dds_args()),
+             run.log("mon-openmetrics"));
+  ASSERT_EQ(om.wait_exit(20s), 0);
+  {
+    std::ifstream mi(run.log("mon-openmetrics"));
+    const std::string text((std::istreambuf_iterator<char>(mi)), {});
+    std::string azimuth = "radreg_" + std::string(counter_name(plot_rejected(Reject::kAzimuth)));
+    std::replace(azimuth.begin(), azimuth.end(), '.', '_');
+    EXPECT_NE(text.find("# TYPE " + azimuth + " counter\n"), std::string::npos) << text;
+    EXPECT_NE(text.find(azimuth + "_total{instance=\"test\"} 2\n"), std::string::npos) << text;
+    EXPECT_NE(text.find("radreg_sensor_tracks{instance=\"test\",sensor=\"1\"} 2\n"), std::string::npos) << text;
+    EXPECT_NE(text.find("# TYPE radreg_uptime_seconds gauge\n"), std::string::npos) << text;
+    EXPECT_EQ(text.substr(text.size() - std::min<std::size_t>(text.size(), 6)), "# EOF\n") << text;
   }
   daemon.signal(SIGTERM);
   EXPECT_EQ(daemon.wait_exit(20s), 0);
