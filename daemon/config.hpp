@@ -15,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "registration/adsb_integrity.hpp"
 #include "tracking/filter.hpp"
 #include "tracking/measurement.hpp"
 #include "tracking/tracker.hpp"
@@ -89,6 +90,7 @@ struct BiasConfig {
   std::size_t min_pairs = 300;        ///< at least this many matched pairs for an estimate
   std::size_t min_tracks = 3;         ///< from at least this many radar tracks
   double pair_gate_m = 5000.0;        ///< radar/ADS-B distance gate for pairing
+  AdsbIntegrityConfig integrity;      ///< which ADS-B flights may enter the window (bias.integrity)
   bool operator==(const BiasConfig&) const = default;
 };
 
@@ -234,6 +236,39 @@ void describe_config(V& v, DaemonConfig& c) {
     v.integer(KeyInfo{"min_tracks", "", R, "least radar tracks for an estimate"}, rs.bias.min_tracks, 1, 100000);
     v.number(KeyInfo{"pair_gate_m", "m", R, "radar/ADS-B distance gate for pairing"}, rs.bias.pair_gate_m, 10, 100000);
     v.number(KeyInfo{"max_age_s", "s", L, "a bias older than this (data time) is flagged stale"}, ls.bias.max_age_s, 1, 1e8);
+    v.object("integrity", false, [&] {
+      auto& g = rs.bias.integrity;
+      v.boolean(KeyInfo{"enabled", "", R, "leave flights whose ADS-B fails the checks below out of the bias window"}, g.enabled);
+      v.integer(KeyInfo{"min_nacp", "", R,
+                        "least NACp: 7 = EPU < 185 m (0.1 NM); NACp 6 (556 m) is a radar's own error at 100 km and would "
+                        "bias more than it informs"},
+                g.min_nacp, 0, 11);
+      v.integer(KeyInfo{"min_nic", "", R, "least NIC: 5 = containment radius < 1 NM"}, g.min_nic, 0, 11);
+      v.boolean(KeyInfo{"accept_unknown_quality", "", R, "NACp or NIC 0 (not sent) passes the gates above"},
+                g.accept_unknown_quality);
+      v.number(KeyInfo{"max_speed_mps", "m/s", R, "a flight's consecutive reports further apart than this speed allows (plus "
+                                                  "jump_tolerance_m) are a jump"},
+               g.max_speed_mps, 50, 1500);
+      v.number(KeyInfo{"jump_tolerance_m", "m", R, "noise allowed on a jump"}, g.jump_tolerance_m, 0, 1e5);
+      v.number(KeyInfo{"max_climb_mps", "m/s", R, "a height change faster than this (plus climb_tolerance_m) is implausible"},
+               g.max_climb_mps, 5, 300);
+      v.number(KeyInfo{"climb_tolerance_m", "m", R, "noise allowed on a height change"}, g.climb_tolerance_m, 0, 1e4);
+      v.number(KeyInfo{"duplicate_window_s", "s", R, "a report back at the other position of a jump within this time is a "
+                                                     "duplicate address"},
+               g.duplicate_window_s, 1, 3600);
+      v.integer(KeyInfo{"min_pairs", "", R, "least pairs of a flight for the consistency test against the radar"},
+                g.min_pairs, 3, 1000000);
+      v.integer(KeyInfo{"min_flights", "", R, "least tested flights for the consistency test (the reference scatter)"},
+                g.min_flights, 3, 100000);
+      v.number(KeyInfo{"mean_chi2", "", R, "a flight's mean residual is inconsistent beyond this sum of squared z over "
+                                           "range, azimuth and elevation (3 dof; 30: p = 1.4e-6)"},
+               g.mean_chi2, 1, 1e6);
+      v.number(KeyInfo{"spread_z", "", R, "a flight's residual spread is inconsistent beyond this one-sided normal quantile "
+                                          "of its chi-square sampling"},
+               g.spread_z, 1, 100);
+      v.number(KeyInfo{"spread_min_ratio", "", R, "... and beyond this ratio to the flights' pooled spread"},
+               g.spread_min_ratio, 1, 100);
+    });
   });
   v.number(KeyInfo{"status_period_s", "s", L, "how often DaemonStatus is published"}, ls.status_period_s, 0.05, 3600);
   v.path(KeyInfo{"state_dir", "", R, "where the bias state is kept; empty: no persistence"}, rs.state_dir);

@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "association/associator.hpp"
+#include "registration/integrity_reason.hpp"
 #include "types/enum_names.hpp"
 #include "validate.hpp"
 
@@ -48,6 +49,10 @@ enum class Counter : std::uint16_t {
   kAssociationEndedFirst,  // association.ended.<reason>, AssociationEndReason order from kTmpBelowThreshold
   kAssociationEndedLast = kAssociationEndedFirst + kAssociationEndReasons - 2,
   kAssociationInboxDropped,
+  kIntegrityExcludedFirst,  // integrity.excluded.<reason>, IntegrityReason order from kNacp
+  kIntegrityExcludedLast = kIntegrityExcludedFirst + kIntegrityReasons - 2,
+  kIntegrityExcludedFlights,
+  kIntegrityExcludedPairs,
   kAssociationAddressDisagreements,
   kAssociationAddressOutOfGate,
   kStateSaved,
@@ -68,6 +73,10 @@ constexpr Counter adsb_rejected(Reject r) {
 }
 constexpr Counter association_ended(AssociationEndReason r) {
   return static_cast<Counter>(static_cast<int>(Counter::kAssociationEndedFirst) + static_cast<int>(r) - 1);
+}
+
+constexpr Counter integrity_excluded(IntegrityReason r) {
+  return static_cast<Counter>(static_cast<int>(Counter::kIntegrityExcludedFirst) + static_cast<int>(r) - 1);
 }
 
 namespace detail {
@@ -117,6 +126,12 @@ constexpr CounterNameTable make_counter_names() {
     t.set(association_ended(r.value), "association.ended.", r.name);
   }
   t.set(Counter::kAssociationInboxDropped, "association.inbox_dropped");
+  for (const auto& r : kIntegrityReasonNames) {
+    if (r.value == IntegrityReason::kNone) continue;
+    t.set(integrity_excluded(r.value), "integrity.excluded.", r.name);
+  }
+  t.set(Counter::kIntegrityExcludedFlights, "integrity.excluded_flights_now");
+  t.set(Counter::kIntegrityExcludedPairs, "integrity.excluded_pairs_now");
   t.set(Counter::kAssociationAddressDisagreements, "association.address_disagreements");
   t.set(Counter::kAssociationAddressOutOfGate, "association.address_out_of_gate");
   t.set(Counter::kStateSaved, "state.saved");

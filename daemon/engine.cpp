@@ -91,7 +91,8 @@ RadarEngine::RadarEngine(const RadarConfig& radar, const FilterConfig& filter, c
       tracker_(tracker_config(radar, filter)),
       associator_(frame_, associator_config(radar, filter)),
       track_noise_(track_noise_config(radar, bias)),
-      prior_(prior_of(radar)) {
+      prior_(prior_of(radar)),
+      adsb_monitor_(bias.integrity) {
   reg_cfg_.min_pairs = bias_cfg_.min_pairs;
   auto none = std::make_shared<BiasSnapshot>();
   none->estimate.sensor = radar.id;
@@ -228,11 +229,18 @@ void RadarEngine::drain_inbox() {
     const Time batch_end = plots[ip].time + 1.0;
     std::size_t jp = ip;
     while (jp < plots.size() && plots[jp].time < batch_end) ++jp;
-    while (ia < adsb.size() && adsb[ia].time <= batch_end) associator_.add_adsb(adsb[ia++]);
+    while (ia < adsb.size() && adsb[ia].time <= batch_end) {
+      if (bias_cfg_.integrity.enabled) adsb_monitor_.add(adsb[ia]);
+      associator_.add_adsb(adsb[ia++]);
+    }
     count(associator_.add_scan(std::span<const RadarPlot>(plots.data() + ip, jp - ip)));
     ip = jp;
   }
-  while (ia < adsb.size()) associator_.add_adsb(adsb[ia++]);
+  while (ia < adsb.size()) {
+    if (bias_cfg_.integrity.enabled) adsb_monitor_.add(adsb[ia]);
+    associator_.add_adsb(adsb[ia++]);
+  }
+  if (!adsb.empty()) adsb_monitor_.prune(adsb.back().time - bias_cfg_.window_s);
   count(associator_.add_scan({}));
   for (auto& mp : associator_.take_matched_pairs()) pairs_.push_back(std::move(mp));
   address_disagreements_.store(associator_.stats().address_disagreements, std::memory_order_relaxed);
@@ -374,8 +382,61 @@ bool RadarEngine::estimate(const std::vector<MatchedPair>& pairs, const Prior& p
   return true;
 }
 
+std::vector<MatchedPair> RadarEngine::screen(const std::vector<MatchedPair>& pairs, const Bias* reference,
+                                             const MeasurementNoise& noise, std::vector<FlightExclusion>& out) const {
+  if (!bias_cfg_.integrity.enabled || pairs.empty()) return pairs;
+  const Time since = pairs.front().time;
+  std::unordered_map<Icao24, IntegrityReason> verdict;
+  std::unordered_map<Icao24, std::size_t> count;
+  for (const auto& p : pairs) {
+    ++count[p.icao24];
+    if (!verdict.contains(p.icao24)) verdict[p.icao24] = adsb_monitor_.flagged_since(p.icao24, since);
+  }
+  // flights already excluded (by an earlier pass) stay out
+  for (const auto& e : out) verdict[e.icao24] = e.reason;
+  std::vector<MatchedPair> kept;
+  kept.reserve(pairs.size());
+  for (const auto& p : pairs)
+    if (verdict[p.icao24] == IntegrityReason::kNone) kept.push_back(p);
+  for (const auto& [icao, why] : verdict)
+    if (why != IntegrityReason::kNone && std::none_of(out.begin(), out.end(), [&](const auto& e) { return e.icao24 == icao; }))
+      out.push_back({icao, why, count[icao]});
+  if (reference != nullptr) {
+    const ResidualScale scale{noise.range_sigma_m, noise.azimuth_sigma_deg, noise.elevation_sigma_deg};
+    const ConsistencyReport rep = flight_consistency(kept, *reference, scale, bias_cfg_.integrity);
+    std::unordered_map<Icao24, bool> drop;
+    for (const auto& f : rep.flights)
+      if (f.reason != IntegrityReason::kNone) {
+        drop[f.icao24] = true;
+        out.push_back({f.icao24, f.reason, f.pairs});
+      }
+    if (!drop.empty()) std::erase_if(kept, [&](const MatchedPair& p) { return drop.contains(p.icao24); });
+  }
+  std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) { return x.icao24 < y.icao24; });
+  return kept;
+}
+
+void RadarEngine::count_exclusions(const std::vector<FlightExclusion>& excluded, std::size_t pairs_excluded) {
+  std::unordered_map<Icao24, IntegrityReason> now;
+  for (const auto& e : excluded) {
+    now[e.icao24] = e.reason;
+    const auto before = excluded_before_.find(e.icao24);
+    if (before == excluded_before_.end() || before->second != e.reason)
+      integrity_excluded_[static_cast<std::size_t>(e.reason)].fetch_add(1, std::memory_order_relaxed);
+  }
+  excluded_before_ = std::move(now);
+  integrity_flights_now_.store(excluded.size(), std::memory_order_relaxed);
+  integrity_pairs_now_.store(pairs_excluded, std::memory_order_relaxed);
+}
+
 WorkerResult RadarEngine::recompute_bias() {
   WorkerResult r;
+  recompute(r);
+  count_exclusions(r.excluded, r.pairs_excluded);
+  return r;
+}
+
+void RadarEngine::recompute(WorkerResult& r) {
   new_plots_.store(0, std::memory_order_relaxed);
   drain_inbox();
   auto snap = std::make_shared<BiasSnapshot>();
@@ -385,10 +446,23 @@ WorkerResult RadarEngine::recompute_bias() {
     snap->tmp[st.track] = st.tmp;
     snap->associated_since[st.track] = st.associated_since;
   }
-  const std::vector<MatchedPair> pairs(pairs_.begin(), pairs_.end());
+  const auto current = bias();
+  const Bias* current_bias = current->estimate.version != 0 ? &current->estimate.bias : nullptr;
+  const std::vector<MatchedPair> window(pairs_.begin(), pairs_.end());
+  {
+    std::unordered_map<Icao24, std::uint32_t> n;
+    for (const auto& p : window) ++n[p.icao24];
+    r.window_flights.assign(n.begin(), n.end());
+    std::sort(r.window_flights.begin(), r.window_flights.end());
+  }
+  // ADS-B integrity: flights whose reports fail the checks, and (with a bias) flights whose
+  // residuals are inconsistent with the others', leave the window; the noise they are judged
+  // by is learnt on the whole window (robust: MAD)
+  const MeasurementNoise screen_noise = choose_noise(current_bias, window, current->noise).noise;
+  std::vector<MatchedPair> pairs = screen(window, current_bias, screen_noise, r.excluded);
   const std::size_t tracks = count_tracks(pairs);
   r.pairs = pairs.size();
-  const auto current = bias();
+  r.pairs_excluded = window.size() - pairs.size();
   // the current bias stays; the noise is re-chosen at every run (the tracks' estimate needs no bias)
   auto keep_current = [&] {
     auto keep = std::make_shared<BiasSnapshot>(*current);
@@ -403,12 +477,12 @@ WorkerResult RadarEngine::recompute_bias() {
     r.reason = "not enough associated data (" + std::to_string(pairs.size()) + " pairs, " + std::to_string(tracks) +
                " tracks)";
     keep_current();  // the association state stays visible even without a new bias
-    return r;
+    return;
   }
   if (bias_cfg_.method == BiasMethod::kNone) {
     r.reason = "bias estimation disabled (bias.method = none)";
     keep_current();
-    return r;
+    return;
   }
   if (bias_cfg_.method == BiasMethod::kFixed) {
     // the installed bias stays; only the noise level is learnt from the data
@@ -420,25 +494,49 @@ WorkerResult RadarEngine::recompute_bias() {
     keep->noise = r.noise.noise;
     install(keep);
     r.reason = "bias fixed (bias.method = fixed)";
-    return r;
+    return;
   }
   r.attempted = true;
   // The estimators weigh and gate the pairs by the plots' random error: the noise learnt so far
   // (tracks and the current bias's pairs; the nominal accuracy only until either has enough
   // samples), so that a wrong nominal accuracy does not steer the bias either.
   Prior prior = prior_;
+  MeasurementNoise prior_noise;
   {
-    const MeasurementNoise n =
-        choose_noise(current->estimate.version != 0 ? &current->estimate.bias : nullptr, pairs, current->noise).noise;
+    const MeasurementNoise n = choose_noise(current_bias, pairs, current->noise).noise;
+    prior_noise = n;
     prior.range_sigma_m = n.range_sigma_m;
     prior.azimuth_sigma_deg = n.azimuth_sigma_deg;
     prior.elevation_sigma_deg = n.elevation_sigma_deg;
   }
   if (!estimate(pairs, prior, r)) {
     keep_current();
-    return r;
+    return;
+  }
+  if (current_bias == nullptr && bias_cfg_.integrity.enabled) {
+    // no bias yet to judge the flights by: judge them by this first candidate, and estimate
+    // again without the flights it finds inconsistent
+    const std::size_t before = r.excluded.size();
+    std::vector<MatchedPair> kept = screen(pairs, &r.estimate.bias, prior_noise, r.excluded);
+    if (r.excluded.size() > before && kept.size() >= bias_cfg_.min_pairs && count_tracks(kept) >= bias_cfg_.min_tracks) {
+      pairs = std::move(kept);
+      r.pairs = pairs.size();
+      r.pairs_excluded = window.size() - pairs.size();
+      WorkerResult again;
+      if (!estimate(pairs, prior, again)) {
+        r.reason = again.reason;
+        keep_current();
+        return;
+      }
+      r.estimate = again.estimate;
+      r.report = std::move(again.report);
+    } else {
+      r.excluded.resize(before);
+    }
   }
   BiasEstimate& e = r.estimate;
+  for (const auto& x : r.excluded)
+    e.excluded_flights.push_back({x.icao24, enum_name(kIntegrityReasonNames, x.reason), static_cast<std::uint32_t>(x.pairs)});
 
   r.noise = choose_noise(&e.bias, pairs, current->noise);
   snap->noise = r.noise.noise;
@@ -452,14 +550,14 @@ WorkerResult RadarEngine::recompute_bias() {
     r.reason = "guard: candidate median residual " + std::to_string(r.candidate_residual_m) +
                " m is not below the current " + std::to_string(r.current_residual_m) + " m";
     keep_current();
-    return r;
+    return;
   }
   e.version = std::max(next_version_, current->estimate.version + 1);
   next_version_ = e.version + 1;
   snap->estimate = e;
   install(snap);
   r.accepted = true;
-  return r;
+  return;
 }
 
 }  // namespace radreg

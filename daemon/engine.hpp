@@ -26,6 +26,7 @@
 #include "association/associator.hpp"
 #include "errormodel/track_noise.hpp"
 #include "geo/frames.hpp"
+#include "registration/adsb_integrity.hpp"
 #include "registration/registration.hpp"
 #include "tracking/tracker.hpp"
 #include "types/bias.hpp"
@@ -69,6 +70,11 @@ struct WorkerResult {
   double candidate_residual_m = 0.0;
   double current_residual_m = 0.0;
   NoiseChoice noise;        ///< the noise chosen by this run (installed with the snapshot)
+  /// Flights the ADS-B integrity checks left out of this run's window, by address.
+  std::vector<FlightExclusion> excluded;
+  /// Every flight of the window before the checks: (address, pairs), by address.
+  std::vector<std::pair<Icao24, std::uint32_t>> window_flights;
+  std::size_t pairs_excluded = 0;  ///< the window's pairs the checks left out
 };
 
 /// What became of a plot on the hot path.
@@ -140,6 +146,14 @@ class RadarEngine {
   /// in the gate (Associator::address_vote; updated by the worker).
   std::uint64_t address_disagreements() const { return address_disagreements_.load(std::memory_order_relaxed); }
   std::uint64_t address_out_of_gate() const { return address_out_of_gate_.load(std::memory_order_relaxed); }
+  /// ADS-B integrity (bias worker): flights that began to be excluded from the window, by reason
+  /// (IntegrityReason order; a flight counts once per exclusion episode), and the flights and
+  /// pairs left out by the latest run.
+  std::uint64_t integrity_excluded(IntegrityReason r) const {
+    return integrity_excluded_[static_cast<std::size_t>(r)].load(std::memory_order_relaxed);
+  }
+  std::uint64_t integrity_excluded_flights_now() const { return integrity_flights_now_.load(std::memory_order_relaxed); }
+  std::uint64_t integrity_excluded_pairs_now() const { return integrity_pairs_now_.load(std::memory_order_relaxed); }
   /// Newest plot time seen (data clock of this radar), 0 if none.
   Time latest_time() const { return latest_time_.load(std::memory_order_relaxed); }
   Time latest_adsb_time() const { return latest_adsb_.load(std::memory_order_relaxed); }
@@ -149,6 +163,14 @@ class RadarEngine {
   bool estimate(const std::vector<MatchedPair>& pairs, const Prior& prior, WorkerResult& r);
 
   void drain_inbox();
+  void recompute(WorkerResult& r);
+  /// The window's pairs less those of flights the integrity checks exclude: the report checks
+  /// (AdsbReportMonitor) and, with `reference` (a bias), the consistency test against the radar.
+  /// Adds the exclusions to `out` (once per flight).
+  std::vector<MatchedPair> screen(const std::vector<MatchedPair>& pairs, const Bias* reference,
+                                  const MeasurementNoise& noise, std::vector<FlightExclusion>& out) const;
+  /// Counts the exclusion episodes of this run against the previous one's.
+  void count_exclusions(const std::vector<FlightExclusion>& excluded, std::size_t pairs_excluded);
   /// The noise for the filter: the track estimate and the ADS-B pair estimate (with `bias`, if
   /// any) combined per axis, or `previous` for an axis neither has enough samples for.
   NoiseChoice choose_noise(const Bias* bias, const std::vector<MatchedPair>& pairs, const MeasurementNoise& previous) const;
@@ -191,6 +213,11 @@ class RadarEngine {
   TrackNoiseEstimator track_noise_;  ///< fed with the plots of confirmed tracks (drain_inbox)
   RegistrationConfig reg_cfg_;
   Prior prior_;  ///< the nominal accuracy and bias scales; its noise is replaced by the learnt one
+
+  AdsbReportMonitor adsb_monitor_;  ///< fed with every ADS-B report (drain_inbox)
+  std::unordered_map<Icao24, IntegrityReason> excluded_before_;  ///< the previous run's exclusions
+  std::array<std::atomic<std::uint64_t>, kIntegrityReasons> integrity_excluded_{};
+  std::atomic<std::uint64_t> integrity_flights_now_{0}, integrity_pairs_now_{0};
 
   std::atomic<std::shared_ptr<const BiasSnapshot>> bias_;
   std::uint32_t next_version_ = 1;

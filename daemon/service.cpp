@@ -1,5 +1,6 @@
 #include "service.hpp"
 
+#include <cstdio>
 #include <pthread.h>
 #include <sched.h>
 #include <sys/resource.h>
@@ -202,6 +203,16 @@ void Service::worker_loop() {
                   " m / " + std::to_string(res.noise.noise.azimuth_sigma_deg) + " deg / " +
                   std::to_string(res.noise.noise.elevation_sigma_deg) + " deg (range/azimuth/elevation from " +
                   std::string(res.noise.source.begin(), res.noise.source.end()) + ": n prior, t tracks, p ADS-B, c both)");
+        if (!res.excluded.empty()) {
+          std::string list;
+          for (const auto& x : res.excluded) {
+            char a[8];
+            std::snprintf(a, sizeof a, "%06X", x.icao24 & 0xFFFFFFu);
+            list += std::string(list.empty() ? "" : ", ") + a + " " + enum_name(kIntegrityReasonNames, x.reason);
+          }
+          log::info("radar " + std::to_string(id) + ": ADS-B integrity left " + std::to_string(res.excluded.size()) +
+                    " flights (" + std::to_string(res.pairs_excluded) + " pairs) out of the window: " + list);
+        }
       } else if (res.attempted) {
         counters_.add(Counter::kBiasRejectedByGuard);
       }
@@ -258,6 +269,19 @@ void Service::publish_status() {
   counters_.set(Counter::kAssociationInboxDropped, dropped);
   for (int k = 1; k < kAssociationEndReasons; ++k)
     counters_.set(association_ended(static_cast<AssociationEndReason>(k)), ended[static_cast<std::size_t>(k)]);
+  // ADS-B integrity: exclusion episodes by reason; the flights and pairs left out now
+  std::array<std::uint64_t, kIntegrityReasons> excluded{};
+  std::uint64_t excluded_flights = 0, excluded_pairs = 0;
+  for (auto& [id, radar] : radars_) {
+    for (int k = 1; k < kIntegrityReasons; ++k)
+      excluded[static_cast<std::size_t>(k)] += radar->engine->integrity_excluded(static_cast<IntegrityReason>(k));
+    excluded_flights += radar->engine->integrity_excluded_flights_now();
+    excluded_pairs += radar->engine->integrity_excluded_pairs_now();
+  }
+  for (int k = 1; k < kIntegrityReasons; ++k)
+    counters_.set(integrity_excluded(static_cast<IntegrityReason>(k)), excluded[static_cast<std::size_t>(k)]);
+  counters_.set(Counter::kIntegrityExcludedFlights, excluded_flights);
+  counters_.set(Counter::kIntegrityExcludedPairs, excluded_pairs);
   s.counters().reserve(kCounterCount);
   for (std::size_t i = 0; i < kCounterCount; ++i) {
     msg::Counter c;

@@ -163,6 +163,14 @@ msg::BiasEstimate to_msg(const BiasEstimate& b) {
   m.points_used(b.points_used);
   m.residual_before_m(b.residual_before_m);
   m.residual_after_m(b.residual_after_m);
+  for (const auto& x : b.excluded_flights) {
+    if (m.excluded_flights().size() >= 256) break;
+    msg::ExcludedFlight f;
+    f.icao24(x.icao24);
+    f.reason(x.reason.substr(0, 24));
+    f.pairs(x.pairs);
+    m.excluded_flights().push_back(f);
+  }
   return m;
 }
 
@@ -192,6 +200,7 @@ BiasEstimate from_msg(const msg::BiasEstimate& m) {
   b.points_used = m.points_used();
   b.residual_before_m = m.residual_before_m();
   b.residual_after_m = m.residual_after_m();
+  for (const auto& f : m.excluded_flights()) b.excluded_flights.push_back({f.icao24(), f.reason().to_string(), f.pairs()});
   return b;
 }
 

@@ -13,6 +13,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "types/samples.hpp"
 
@@ -66,6 +67,13 @@ struct Bias {
 };
 
 /// A published bias estimate of one sensor (the BiasEstimate topic's value type).
+/// A flight left out of the bias window by the ADS-B integrity checks (registration/adsb_integrity.hpp).
+struct ExcludedFlight {
+  Icao24 icao24 = 0;
+  std::string reason;        ///< IntegrityReason name: "nacp", "jump", "mean_residual", ...
+  std::uint32_t pairs = 0;   ///< its matched pairs in the window
+};
+
 struct BiasEstimate {
   SensorId sensor = 0;
   std::uint32_t version = 0;          ///< increases with every accepted estimate (0 = none yet)
@@ -86,6 +94,7 @@ struct BiasEstimate {
   std::uint32_t points_used = 0;
   double residual_before_m = 0.0;     ///< RMS 3-D radar - ADS-B distance before correction
   double residual_after_m = 0.0;      ///< after correction
+  std::vector<ExcludedFlight> excluded_flights;  ///< flights the integrity checks left out of the window
 };
 
 }  // namespace radreg

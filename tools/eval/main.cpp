@@ -6,6 +6,7 @@
 //               [--methods LIST] [--plots DIR] [--verbose]
 //
 // Offline runs: offline.hpp. Report keys: tools/eval/README.md.
+#include <algorithm>
 #include <iostream>
 
 #include "common/args.hpp"
@@ -65,6 +66,11 @@ int main(int argc, char** argv) {
       rec = read_recording(tracks_path);
     } else {
       methods = methods_from(methods_arg);
+      // with faulty ADS-B, radreg also runs trusting every flight: what the integrity checks change
+      const bool has_radreg = std::any_of(methods.begin(), methods.end(), [](const Method& m) { return m.name == "radreg"; });
+      const bool has_trusting =
+          std::any_of(methods.begin(), methods.end(), [](const Method& m) { return m.name == trusting_method().name; });
+      if (!sc.adsb_faults.empty() && has_radreg && !has_trusting) methods.push_back(trusting_method());
     }
     std::vector<std::vector<MethodResult>> per_radar(sim.radars.size());
     nlohmann::json j;

@@ -21,6 +21,12 @@ const std::vector<Method>& all_methods() {
   return m;
 }
 
+const Method& trusting_method() {
+  static const Method m{"radreg-trusting", "radreg with the ADS-B integrity checks off", BiasMethod::kAuto,
+                        FilterModel::kEmaImm, false, false};
+  return m;
+}
+
 std::vector<Method> methods_from(const std::string& list) {
   if (list.empty()) return all_methods();
   std::vector<Method> out;
@@ -30,6 +36,7 @@ std::vector<Method> methods_from(const std::string& list) {
     bool found = false;
     for (const auto& m : all_methods())
       if (m.name == name) out.push_back(m), found = true;
+    if (!found && name == trusting_method().name) out.push_back(trusting_method()), found = true;
     if (!found) throw std::runtime_error("unknown method '" + name + "'");
   }
   return out;
@@ -71,6 +78,7 @@ OfflineRun run_offline(const SimOutput& sim, std::size_t radar, const DaemonConf
   DaemonConfig cfg = base;
   cfg.restart.bias.method = method.bias;
   cfg.restart.filter.model = method.filter;
+  if (!method.integrity) cfg.restart.bias.integrity.enabled = false;
   OfflineRun out;
   RadarEngine engine(cfg.restart.radars[0], cfg.restart.filter, cfg.restart.bias);
   const SimRadar& R = sim.radars.at(radar);

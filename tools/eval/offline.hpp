@@ -23,10 +23,15 @@ struct Method {
   BiasMethod bias = BiasMethod::kAuto;
   FilterModel filter = FilterModel::kEmaImm;
   bool oracle = false;  ///< fed the true bias (the only method that sees it)
+  bool integrity = true;  ///< the ADS-B integrity checks on (bias.integrity.enabled as configured)
 };
 
 /// raw, radreg, paper, ml, kalman-h, alpha-beta, oracle.
 const std::vector<Method>& all_methods();
+/// "radreg-trusting": radreg with the ADS-B integrity checks off (every flight's pairs enter the
+/// window), the reference for what the checks change; not in all_methods(), added to the run by
+/// radreg-eval on a scenario with adsb_faults (or named in --methods).
+const Method& trusting_method();
 /// The methods of a comma-separated list (empty: all); throws std::runtime_error on an unknown name.
 std::vector<Method> methods_from(const std::string& list);
 

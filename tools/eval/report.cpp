@@ -12,6 +12,7 @@
 #include "eval/tracking_score.hpp"
 #include "geo/correction.hpp"
 #include "geo/so3.hpp"
+#include "registration/adsb_integrity.hpp"
 #include "types/units.hpp"
 
 namespace radreg::eval {
@@ -159,6 +160,93 @@ std::string fixed(double v, int prec) {
   return os.str();
 }
 
+/// Fault detection of one method's ADS-B integrity checks against the scenario's faulty flights
+/// (SimFlight::fault: the truth, for scoring only). Per flight over the worker runs: the runs in
+/// which it had pairs in the window and those in which it was left out. A flight is "detected"
+/// when it was left out in at least half of the runs that could judge it (runs in which it had
+/// at least the test's min_pairs pairs, or was left out); a faulty flight "would bias" when some
+/// run had at least min_pairs of its pairs in the window (fewer are never tested).
+json integrity_json(const SimOutput& sim, const OfflineRun& run) {
+  const std::size_t min_pairs = AdsbIntegrityConfig{}.min_pairs;
+  struct PerFlight {
+    std::size_t runs = 0, judged = 0, excluded = 0;
+    std::uint32_t max_pairs = 0;
+    std::uint64_t pairs = 0, pairs_excluded = 0;
+    std::map<std::string, std::size_t> reasons;
+  };
+  std::map<Icao24, PerFlight> per;
+  for (const WorkerResult& w : run.attempts) {
+    for (const auto& [icao, n] : w.window_flights) {
+      PerFlight& f = per[icao];
+      ++f.runs;
+      f.max_pairs = std::max(f.max_pairs, n);
+      f.pairs += n;
+      const auto ex = std::find_if(w.excluded.begin(), w.excluded.end(), [&](const auto& e) { return e.icao24 == icao; });
+      if (ex != w.excluded.end()) {
+        ++f.excluded;
+        f.pairs_excluded += n;
+        ++f.reasons[enum_name(kIntegrityReasonNames, ex->reason)];
+      }
+      if (n >= min_pairs || ex != w.excluded.end()) ++f.judged;
+    }
+  }
+  std::map<Icao24, const SimFlight*> by_icao;
+  for (const auto& f : sim.flights) by_icao[f.icao24] = &f;
+  std::size_t faulty = 0, faulty_biasing = 0, detected = 0, true_detected = 0, recalled = 0, healthy_ever = 0,
+              healthy_flights = 0;
+  std::uint64_t healthy_pairs = 0, healthy_pairs_excluded = 0;
+  json faults = json::array();
+  for (const auto& sf : sim.flights) {
+    if (sf.fault == AdsbFaultKind::kNone) continue;
+    ++faulty;
+    const auto it = per.find(sf.icao24);
+    const PerFlight f = it == per.end() ? PerFlight{} : it->second;
+    const bool biasing = f.max_pairs >= min_pairs;
+    const bool det = f.excluded > 0 && 2 * f.excluded >= f.judged;
+    faulty_biasing += biasing ? 1 : 0;
+    recalled += biasing && det ? 1 : 0;
+    json reasons = json::object();
+    for (const auto& [k, v] : f.reasons) reasons[k] = v;
+    faults.push_back({{"icao24", sf.icao24}, {"fault", to_string(sf.fault)}, {"max_pairs_in_window", f.max_pairs},
+                      {"would_bias", biasing}, {"runs_in_window", f.runs}, {"runs_judged", f.judged},
+                      {"runs_excluded", f.excluded}, {"detected", det}, {"reasons", reasons}});
+  }
+  json healthy_excluded = json::array();
+  for (const auto& [icao, f] : per) {
+    const auto s = by_icao.find(icao);
+    const bool is_faulty = s != by_icao.end() && s->second->fault != AdsbFaultKind::kNone;
+    const bool det = f.excluded > 0 && 2 * f.excluded >= f.judged;
+    detected += det ? 1 : 0;
+    true_detected += det && is_faulty ? 1 : 0;
+    if (is_faulty) continue;
+    ++healthy_flights;
+    healthy_pairs += f.pairs;
+    healthy_pairs_excluded += f.pairs_excluded;
+    if (f.excluded > 0) {
+      ++healthy_ever;
+      json reasons = json::object();
+      for (const auto& [k, v] : f.reasons) reasons[k] = v;
+      healthy_excluded.push_back({{"icao24", icao}, {"runs_in_window", f.runs}, {"runs_judged", f.judged},
+                                  {"runs_excluded", f.excluded}, {"detected", det}, {"reasons", reasons}});
+    }
+  }
+  json j;
+  j["min_pairs"] = min_pairs;
+  j["faulty_flights"] = faulty;
+  j["faulty_would_bias"] = faulty_biasing;
+  j["detected"] = detected;
+  j["true_detections"] = true_detected;
+  j["precision"] = detected > 0 ? json(static_cast<double>(true_detected) / static_cast<double>(detected)) : json(nullptr);
+  j["recall"] = faulty_biasing > 0 ? json(static_cast<double>(recalled) / static_cast<double>(faulty_biasing)) : json(nullptr);
+  j["healthy_flights"] = healthy_flights;
+  j["healthy_ever_excluded"] = healthy_ever;
+  j["healthy_pairs_excluded_share"] =
+      healthy_pairs > 0 ? static_cast<double>(healthy_pairs_excluded) / static_cast<double>(healthy_pairs) : 0.0;
+  j["faults"] = faults;
+  j["healthy_excluded"] = healthy_excluded;
+  return j;
+}
+
 }  // namespace
 
 json radar_report(const Scenario& sc, const SimOutput& sim, std::size_t radar, const std::vector<MethodResult>& results,
@@ -233,7 +321,17 @@ json radar_report(const Scenario& sc, const SimOutput& sim, std::size_t radar, c
                             {"sigma", p.sigma}, {"sqrt_crlb", p.sqrt_crlb}, {"held", p.held}});
         m["bias_parameters"] = params;
         m["bias_effect_error_at_centroid_m"] = (effect_at(truth, centroid) - effect_at(e.bias, centroid)).norm();
+        // RMS over the estimated (not held) parameters of (estimate − truth) / sqrt(CRLB)
+        double ss = 0.0;
+        std::size_t ns = 0;
+        for (const auto& p : bias_rows(truth, e))
+          if (!p.held && p.sqrt_crlb > 0.0) ss += std::pow((p.estimate - p.truth) / p.sqrt_crlb, 2), ++ns;
+        m["bias_error_rms_sqrt_crlb"] = ns > 0 ? json(std::sqrt(ss / static_cast<double>(ns))) : json(nullptr);
+        m["excluded_flights_final"] = e.excluded_flights.size();
       }
+      if (!r.from_recording && !r.run.attempts.empty() && r.method.integrity &&
+          r.method.bias != BiasMethod::kNone && r.method.bias != BiasMethod::kFixed)
+        m["integrity"] = integrity_json(sim, r.run);
       if (oracle) {
         m["ratio_to_oracle"] = ratio_json(a.all, all[oracle->method.name].all);
         m["steady_ratio_to_oracle"] = ratio_json(steady[r.method.name].all, steady[oracle->method.name].all);
@@ -346,6 +444,15 @@ void print_radar_report(const json& r, std::ostream& out) {
       out << os.str() << "\n";
     }
     out << "bias effect error at the traffic centroid: " << fixed(main->at("bias_effect_error_at_centroid_m"), 1) << " m\n";
+    if (main->contains("integrity")) {
+      const json& g = main->at("integrity");
+      auto share = [](const json& v) { return v.is_null() ? std::string("-") : fixed(100.0 * v.get<double>(), 0) + " %"; };
+      out << "ADS-B integrity: " << g.at("faulty_flights") << " faulty flights (" << g.at("faulty_would_bias")
+          << " with pairs enough to bias), " << g.at("detected") << " flights excluded, precision " << share(g.at("precision"))
+          << ", recall " << share(g.at("recall")) << "; healthy flights ever excluded " << g.at("healthy_ever_excluded")
+          << " of " << g.at("healthy_flights") << " (" << fixed(100.0 * g.at("healthy_pairs_excluded_share").get<double>(), 2)
+          << " % of their pairs)\n";
+    }
   }
   if (r.contains("error_model_text")) out << "\n" << r.at("error_model_text").get<std::string>();
 }
