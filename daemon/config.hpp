@@ -263,8 +263,8 @@ void describe_config(V& v, DaemonConfig& c) {
       v.number(KeyInfo{"mean_chi2", "", R, "a flight's mean residual is inconsistent beyond this sum of squared z over "
                                            "range, azimuth and elevation (3 dof; 30: p = 1.4e-6)"},
                g.mean_chi2, 1, 1e6);
-      v.number(KeyInfo{"spread_z", "", R, "a flight's residual spread is inconsistent beyond this one-sided normal quantile "
-                                          "of its chi-square sampling"},
+      v.number(KeyInfo{"spread_z", "", R, "a flight's residual spread is inconsistent beyond this z of its log spread "
+                                          "(its sampling and the flights' scatter of spreads)"},
                g.spread_z, 1, 100);
       v.number(KeyInfo{"spread_min_ratio", "", R, "... and beyond this ratio to the flights' pooled spread"},
                g.spread_min_ratio, 1, 100);

@@ -76,13 +76,6 @@ void AdsbReportMonitor::prune(Time before) {
   std::erase_if(flights_, [&](const auto& kv) { return kv.second.heard < before; });
 }
 
-double chi_ratio_quantile(double nu, double z) {
-  if (nu <= 0.0) return INFINITY;
-  const double a = 2.0 / (9.0 * nu);
-  const double c = std::max(0.0, 1.0 - a + z * std::sqrt(a));
-  return std::sqrt(c * c * c);
-}
-
 ConsistencyReport flight_consistency(std::span<const MatchedPair> pairs, const Bias& bias, const ResidualScale& scale,
                                      const AdsbIntegrityConfig& cfg) {
   ConsistencyReport rep;
@@ -141,20 +134,38 @@ ConsistencyReport flight_consistency(std::span<const MatchedPair> pairs, const B
     const double scatter = mad_sigma(means);
     rep.between_sigma[k] = std::sqrt(std::max(0.0, scatter * scatter - median(sampling)));
   }
+  // the spreads: log sigma per axis, whose sampling variance is about 1 / (2ν) (ν = 0.8 (n − 1):
+  // the clipped sigma is about 80 % efficient), and whose between-flight scatter τ_s (e.g. a
+  // cartesian noise seen in polar terms varies with range) is estimated like the means'
+  auto nu_of = [](const FlightConsistency* f) { return std::max(1.0, 0.8 * (static_cast<double>(f->pairs) - 1.0)); };
+  std::array<double, 3> log_centre{}, log_between{};
+  for (std::size_t k = 0; k < 3; ++k) {
+    means.clear();
+    sampling.clear();
+    for (const auto* f : tested) {
+      means.push_back(std::log(std::max(1e-9, f->sigma[k])));
+      sampling.push_back(1.0 / (2.0 * nu_of(f)));
+    }
+    log_centre[k] = median(means);
+    const double scatter = mad_sigma(means);
+    log_between[k] = std::sqrt(std::max(0.0, scatter * scatter - median(sampling)));
+  }
   for (auto* f : tested) {
     f->mean_stat = 0.0;
     f->spread_ratio = 0.0;
+    const double nu = nu_of(f);
     for (std::size_t k = 0; k < 3; ++k) {
       const double s = std::max(f->sigma[k], rep.pooled_sigma[k]);
       const double var = s * s / static_cast<double>(f->pairs) + rep.between_sigma[k] * rep.between_sigma[k];
       const double z = (f->mean[k] - centre[k]) / std::sqrt(var);
       f->mean_stat += z * z;
-      f->spread_ratio = std::max(f->spread_ratio, f->sigma[k] / rep.pooled_sigma[k]);
+      const double ratio = f->sigma[k] / rep.pooled_sigma[k];
+      const double zs = (std::log(std::max(1e-9, f->sigma[k])) - log_centre[k]) /
+                        std::sqrt(1.0 / (2.0 * nu) + log_between[k] * log_between[k]);
+      if (k == 0 || zs > f->spread_stat) f->spread_stat = zs, f->spread_ratio = ratio;
     }
-    // the clipped sigma is about 80 % efficient: ν = 0.8 (n − 1)
-    f->spread_limit = std::max(cfg.spread_min_ratio, chi_ratio_quantile(0.8 * (static_cast<double>(f->pairs) - 1.0), cfg.spread_z));
     if (f->mean_stat > cfg.mean_chi2) f->reason = IntegrityReason::kMeanResidual;
-    else if (f->spread_ratio > f->spread_limit) f->reason = IntegrityReason::kSpread;
+    else if (f->spread_stat > cfg.spread_z && f->spread_ratio > cfg.spread_min_ratio) f->reason = IntegrityReason::kSpread;
   }
   return rep;
 }

@@ -20,11 +20,12 @@
 //     "healthy", a flight's mean differs from the flights' median by its sampling error
 //     (pooled within-flight sigma² / n) plus the between-flight scatter τ² (estimated robustly
 //     from the flights themselves: MAD² of the means less the median sampling variance), and its
-//     spread is the pooled one within the chi-square sampling of n pairs. A flight is excluded:
+//     log spread differs from the flights' median log spread by its sampling error (1 / 2ν,
+//     ν = 0.8 (n − 1) for the clipped sigma) plus their between-flight scatter, estimated the same
+//     way (a cartesian radar noise seen in polar terms varies with range). A flight is excluded:
 //     * "mean_residual" when Σ_axes z² > `mean_chi2` (3 degrees of freedom);
-//     * "spread" when on some axis its clipped sigma exceeds the pooled one by more than the
-//       one-sided `spread_z` quantile of sqrt(χ²_ν/ν), ν = its pairs − 1 (Wilson-Hilferty), and
-//       by at least `spread_min_ratio`.
+//     * "spread" when on some axis the z of its log spread exceeds `spread_z` and its sigma is
+//       at least `spread_min_ratio` times the pooled one.
 //     Flights with fewer than `min_pairs` pairs are not tested (not excluded on noise), nor is
 //     any flight when fewer than `min_flights` are testable (no reference scatter).
 //
@@ -115,8 +116,8 @@ struct FlightConsistency {
   std::array<double, 3> mean{};    ///< normalised mean residual (range, azimuth, elevation)
   std::array<double, 3> sigma{};   ///< normalised clipped sigma
   double mean_stat = 0.0;          ///< Σ z²
-  double spread_ratio = 0.0;       ///< max over axes of sigma / pooled sigma
-  double spread_limit = 0.0;       ///< the ratio it was compared with
+  double spread_stat = 0.0;        ///< the largest z of log sigma over the axes
+  double spread_ratio = 0.0;       ///< sigma / pooled sigma on that axis
   IntegrityReason reason = IntegrityReason::kNone;
 };
 
@@ -137,8 +138,5 @@ struct FlightExclusion {
   IntegrityReason reason = IntegrityReason::kNone;
   std::size_t pairs = 0;
 };
-
-/// The upper one-sided quantile of sqrt(χ²_ν / ν) at standard-normal z (Wilson-Hilferty).
-double chi_ratio_quantile(double nu, double z);
 
 }  // namespace radreg

@@ -77,9 +77,10 @@ TEST(AdsbConsistency, HeightErrorAndNoisyFlightAreExcludedWithTheirReason) {
   }
   const ConsistencyReport r = flight_consistency(d.pairs, d.truth, kScale, {});
   for (const auto& f : r.flights) {
-    if (f.icao24 == baro) EXPECT_EQ(f.reason, IntegrityReason::kMeanResidual);
-    else if (f.icao24 == noisy) EXPECT_EQ(f.reason, IntegrityReason::kSpread);
-    else EXPECT_EQ(f.reason, IntegrityReason::kNone) << f.icao24;
+    const IntegrityReason expected = f.icao24 == baro    ? IntegrityReason::kMeanResidual
+                                     : f.icao24 == noisy ? IntegrityReason::kSpread
+                                                         : IntegrityReason::kNone;
+    EXPECT_EQ(f.reason, expected) << f.icao24;
   }
 }
 
@@ -98,7 +99,9 @@ TEST(AdsbConsistency, FlightWithFewPairsIsNotExcludedOnNoise) {
     });
     const ConsistencyReport r = flight_consistency(d.pairs, d.truth, kScale, {});
     for (const auto& f : r.flights) {
-      if (f.icao24 == fewer) EXPECT_FALSE(f.tested);
+      if (f.icao24 == fewer) {
+        EXPECT_FALSE(f.tested);
+      }
       if (f.icao24 == few) {
         tested += f.tested ? 1 : 0;
         excluded += f.reason != IntegrityReason::kNone ? 1 : 0;
@@ -168,17 +171,12 @@ TEST(AdsbReportMonitor, TwoAircraftUnderOneAddressAreADuplicate) {
   AdsbReportMonitor m;
   std::size_t dup = 0;
   for (int k = 0; k < 20; ++k) {
-    m.add(report_at(7, 1000.0 + k, 230.0 * k, 0, 9000));
+    // one aircraft's reports continue its own track, the other's come back to where the first was
+    dup += m.add(report_at(7, 1000.0 + k, 230.0 * k, 0, 9000)) == IntegrityReason::kDuplicate;
     dup += m.add(report_at(7, 1000.5 + k, 50000.0 - 200.0 * k, 30000.0, 11000)) == IntegrityReason::kDuplicate;
   }
   EXPECT_GT(dup, 15u);
   EXPECT_NE(m.flagged_since(7, 1000.0), IntegrityReason::kNone);
-}
-
-TEST(AdsbIntegrity, ChiRatioQuantile) {
-  // sqrt(chi2_nu / nu) upper quantiles: nu = 100, z = 5 -> chi2 ≈ 185 (exact 185.2)
-  EXPECT_NEAR(chi_ratio_quantile(100.0, 5.0), std::sqrt(185.2 / 100.0), 0.01);
-  EXPECT_GT(chi_ratio_quantile(10.0, 5.0), chi_ratio_quantile(1000.0, 5.0));
 }
 
 }  // namespace
