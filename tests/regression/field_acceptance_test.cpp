@@ -4,7 +4,9 @@
 //   SIAP completeness >= 0.95 and spuriousness <= 0.02 over confirmed tracks; track-number changes
 //   <= 0.05 per true track where the radar renumbers (track_numbers "unstable"); association
 //   precision >= 99.5 % (per published (track, flight) pair) and per-track recall >= 98 %;
-//   radreg's steady-state MAE on each axis <= 1.05x the oracle's (same tracker, true bias).
+//   radreg's steady-state MAE on each axis <= 1.05x the oracle's (same tracker, true bias);
+//   ADS-B integrity (issue 13): fault-detection recall 100 % of the faulty flights that would bias
+//   and precision >= 90 %, healthy flights' pairs left out <= 1 %.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -53,6 +55,14 @@ TEST_P(FieldAcceptance, MeetsTheFieldFigures) {
     EXPECT_GE(a["recall"].get<double>(), 0.98);
     EXPECT_EQ(m["association"]["false_tracks_associated"].get<int>(), 0);
     for (const char* axis : {"range", "azimuth", "elevation"}) EXPECT_LE(m["steady_ratio_to_oracle"][axis].get<double>(), 1.05) << axis;
+    // ADS-B integrity (issue 13): every faulty flight with pairs enough to bias is left out, few
+    // healthy ones are, and healthy flights lose at most 1 % of their pairs
+    const json& g = m["integrity"];
+    if (sc.contains("adsb_faults") && g["faulty_would_bias"].get<int>() > 0) {
+      EXPECT_EQ(g["recall"].get<double>(), 1.0) << g["faults"].dump();
+      EXPECT_GE(g["precision"].get<double>(), 0.9) << g["healthy_excluded"].dump();
+    }
+    EXPECT_LE(g["healthy_pairs_excluded_share"].get<double>(), 0.01) << g["healthy_excluded"].dump();
   }
 }
 
