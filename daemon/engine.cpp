@@ -501,10 +501,11 @@ void RadarEngine::recompute(WorkerResult& r) {
   // (tracks and the current bias's pairs; the nominal accuracy only until either has enough
   // samples), so that a wrong nominal accuracy does not steer the bias either.
   Prior prior = prior_;
-  MeasurementNoise prior_noise;
+  // (learnt on the whole window before the integrity checks: the same as the screen's, one
+  // track-noise estimate per run; robust, so the flights left out hardly move it)
+  const MeasurementNoise prior_noise = screen_noise;
   {
-    const MeasurementNoise n = choose_noise(current_bias, pairs, current->noise).noise;
-    prior_noise = n;
+    const MeasurementNoise& n = prior_noise;
     prior.range_sigma_m = n.range_sigma_m;
     prior.azimuth_sigma_deg = n.azimuth_sigma_deg;
     prior.elevation_sigma_deg = n.elevation_sigma_deg;

@@ -4,6 +4,10 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
+#include <map>
+#include <set>
+
 #include "io/scenario_file.hpp"
 #include "eval/score.hpp"
 
@@ -130,4 +134,61 @@ TEST(Engine, HotPathAllocatesNothingOnceTracksAndTheInboxAreWarm) {
   const long b2 = test::allocation_count();
   ASSERT_EQ(e.on_plot(p, ft, rj), PlotOutcome::kPublished);
   EXPECT_GT(test::allocation_count(), b2);
+}
+
+// ADS-B integrity in the worker: on e2e-short, one flight's ADS-B displaced by 400 m (a bad GNSS
+// source, its NACp unchanged) and another's NACp 5: both are left out of the window, counted by
+// reason and listed on the estimate; no other flight is; the bias is still right.
+TEST(Engine, LeavesFaultyAdsbFlightsOutOfTheWindow) {
+  const Scenario sc = load_scenario(std::string(RADREG_TEST_DATA) + "/scenarios/e2e-short.json");
+  SimOutput sim = simulate_file(sc);
+  const DaemonConfig cfg = config_for(sc);
+  const RadarFrame frame(sc.radars.at(0).site);
+  // the two cooperative flights with the most plots
+  std::vector<std::size_t> plots(sim.flights.size(), 0);
+  for (const auto& sp : sim.radars.at(0).plots)
+    if (!sp.false_alarm) ++plots[sp.flight];
+  std::vector<std::size_t> order(plots.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return plots[a] > plots[b]; });
+  std::erase_if(order, [&](std::size_t i) { return !sim.flights[i].cooperative; });
+  ASSERT_GE(order.size(), 10u);
+  const std::size_t offset_flight = order[0], poor_flight = order[1];
+  for (auto& a : sim.adsb) {
+    if (a.flight == offset_flight)
+      a.report.position = frame.enu_to_geodetic(frame.geodetic_to_enu(a.report.position) + Vec3(400.0, -250.0, 0.0));
+    if (a.flight == poor_flight) a.report.nacp = 5;
+  }
+  const Icao24 offset_icao = sim.flights[offset_flight].icao24, poor_icao = sim.flights[poor_flight].icao24;
+
+  RadarEngine e(cfg.restart.radars[0], cfg.restart.filter, cfg.restart.bias);
+  std::size_t ia = 0;
+  FilteredTrack ft;
+  int accepted = 0;
+  std::set<Icao24> ever;
+  for (const auto& sp : sim.radars.at(0).plots) {
+    while (ia < sim.adsb.size() && sim.adsb[ia].report.time <= sp.plot.time) e.on_adsb(sim.adsb[ia++].report);
+    Reject r;
+    e.on_plot(sp.plot, ft, r);
+    if (e.new_plots() >= 300) {
+      const WorkerResult w = e.recompute_bias();
+      accepted += w.accepted;
+      for (const auto& x : w.excluded) ever.insert(x.icao24);
+    }
+  }
+  ASSERT_GT(accepted, 0);
+  const BiasEstimate& est = e.bias()->estimate;
+  std::map<Icao24, std::string> listed;
+  for (const auto& x : est.excluded_flights) listed[x.icao24] = x.reason;
+  EXPECT_EQ(listed[offset_icao], "mean_residual");
+  EXPECT_EQ(listed[poor_icao], "nacp");
+  EXPECT_EQ(ever, (std::set<Icao24>{offset_icao, poor_icao}));
+  EXPECT_GE(e.integrity_excluded(IntegrityReason::kMeanResidual), 1u);
+  EXPECT_GE(e.integrity_excluded(IntegrityReason::kNacp), 1u);
+  EXPECT_EQ(e.integrity_excluded(IntegrityReason::kSpread), 0u);
+  EXPECT_EQ(e.integrity_excluded_flights_now(), 2u);
+  EXPECT_GT(e.integrity_excluded_pairs_now(), 0u);
+  // the bias as on clean data (EstimatesTheRigidBiasAndImprovesTracks)
+  const Bias truth = sim.radars.at(0).bias.base();
+  EXPECT_LT((est.bias.rigid.translation_m - truth.rigid.translation_m).norm(), 30.0);
 }
