@@ -457,8 +457,9 @@ void RadarEngine::recompute(WorkerResult& r) {
   }
   // ADS-B integrity: flights whose reports fail the checks, and (with a bias) flights whose
   // residuals are inconsistent with the others', leave the window; the noise they are judged
-  // by is learnt on the whole window (robust: MAD)
-  const MeasurementNoise screen_noise = choose_noise(current_bias, window, current->noise).noise;
+  // by: the ADS-B pairs' robust (MAD) noise with the current bias over the whole window (cheap:
+  // no track-noise estimate; without a bias the screen needs none)
+  const MeasurementNoise screen_noise = current_bias != nullptr && !window.empty() ? noise_of(*current_bias, window) : current->noise;
   std::vector<MatchedPair> pairs = screen(window, current_bias, screen_noise, r.excluded);
   const std::size_t tracks = count_tracks(pairs);
   r.pairs = pairs.size();
@@ -501,11 +502,10 @@ void RadarEngine::recompute(WorkerResult& r) {
   // (tracks and the current bias's pairs; the nominal accuracy only until either has enough
   // samples), so that a wrong nominal accuracy does not steer the bias either.
   Prior prior = prior_;
-  // (learnt on the whole window before the integrity checks: the same as the screen's, one
-  // track-noise estimate per run; robust, so the flights left out hardly move it)
-  const MeasurementNoise prior_noise = screen_noise;
+  MeasurementNoise prior_noise;
   {
-    const MeasurementNoise& n = prior_noise;
+    const MeasurementNoise n = choose_noise(current_bias, pairs, current->noise).noise;
+    prior_noise = n;
     prior.range_sigma_m = n.range_sigma_m;
     prior.azimuth_sigma_deg = n.azimuth_sigma_deg;
     prior.elevation_sigma_deg = n.elevation_sigma_deg;
