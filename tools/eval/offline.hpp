@@ -27,10 +27,15 @@ struct Method {
   /// Not the engine: the yardsticks of reference.hpp (true bias, exact noise, truth association,
   /// process noise tuned on the truth).
   enum class Yardstick { kNone, kReference, kSmoother } yardstick = Yardstick::kNone;
+  bool integrity = true;  ///< the ADS-B integrity checks on (bias.integrity.enabled as configured)
 };
 
 /// raw, radreg, paper, ml, kalman-h, alpha-beta, oracle, reference, smoother.
 const std::vector<Method>& all_methods();
+/// "radreg-trusting": radreg with the ADS-B integrity checks off (every flight's pairs enter the
+/// window), the reference for what the checks change; not in all_methods(), added to the run by
+/// radreg-eval on a scenario with adsb_faults (or named in --methods).
+const Method& trusting_method();
 /// The methods of a comma-separated list (empty: all); throws std::runtime_error on an unknown name.
 std::vector<Method> methods_from(const std::string& list);
 
