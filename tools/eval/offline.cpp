@@ -27,7 +27,7 @@ const std::vector<Method>& all_methods() {
 
 const Method& trusting_method() {
   static const Method m{"radreg-trusting", "radreg with the ADS-B integrity checks off", BiasMethod::kAuto,
-                        FilterModel::kEmaImm, false, false};
+                        FilterModel::kEmaImm, false, Method::Yardstick::kNone, false};
   return m;
 }
 
